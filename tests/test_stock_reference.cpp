@@ -40,15 +40,25 @@ Trajectory sheared_packing(const std::string &pair_commands, int nsteps)
 
 TEST(StockReference, ContactsOnlyFollowGranHookeHistoryTrajectory)
 {
+  const std::string ours_pair = "pair_style lubricate/clm 0.0\npair_coeff * * 1.0e4 2857.0 0.5 0.0";
+  const std::string stock_pair = "pair_style gran/hooke/history 1.0e4 2857.0 0.0 0.0 0.5 0\npair_coeff * *";
+  // Over 50 steps the two agree to round-off (measured 3e-13 in omega). The
+  // dense sheared packing then amplifies the round-off of a different
+  // summation order and of FMA (about 1e4 times over 1500 steps: 4e-9 was
+  // measured), so the long run is held to 1e-7, four orders of magnitude
+  // below what a wrong friction law gives (checked last).
+  const Trajectory ours_short = sheared_packing(ours_pair, 50);
+  const Trajectory stock_short = sheared_packing(stock_pair, 50);
+  EXPECT_LT(max_relative_difference(ours_short.x, stock_short.x), 1e-12);
+  EXPECT_LT(max_relative_difference(ours_short.v, stock_short.v), 1e-11);
+  EXPECT_LT(max_relative_difference(ours_short.omega, stock_short.omega), 1e-11);
+
   const int nsteps = 1500;
-  const Trajectory ours = sheared_packing(
-      "pair_style lubricate/clm 0.0\npair_coeff * * 1.0e4 2857.0 0.5 0.0", nsteps);
-  const Trajectory stock =
-      sheared_packing("pair_style gran/hooke/history 1.0e4 2857.0 0.0 0.0 0.5 0\npair_coeff * *",
-                      nsteps);
-  EXPECT_LT(max_relative_difference(ours.x, stock.x), 1e-10);
-  EXPECT_LT(max_relative_difference(ours.v, stock.v), 1e-10);
-  EXPECT_LT(max_relative_difference(ours.omega, stock.omega), 1e-10);
+  const Trajectory ours = sheared_packing(ours_pair, nsteps);
+  const Trajectory stock = sheared_packing(stock_pair, nsteps);
+  EXPECT_LT(max_relative_difference(ours.x, stock.x), 1e-7);
+  EXPECT_LT(max_relative_difference(ours.v, stock.v), 1e-7);
+  EXPECT_LT(max_relative_difference(ours.omega, stock.omega), 1e-7);
   // the run must have produced sliding contacts, or the test proves little
   const Trajectory frictionless = sheared_packing(
       "pair_style lubricate/clm 0.0\npair_coeff * * 1.0e4 2857.0 0.0 0.0", nsteps);

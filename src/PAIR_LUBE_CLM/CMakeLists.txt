@@ -21,4 +21,24 @@ target_compile_definitions(lubricateclmplugin PRIVATE LMP_OPENMP)
 set_target_properties(lubricateclmplugin PROPERTIES
   PREFIX ""
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_compile_options(lubricateclmplugin PRIVATE -Wall -Wextra -O3)
+# -fno-semantic-interposition: calls inside the plugin bind locally and inline
+target_compile_options(lubricateclmplugin PRIVATE -Wall -Wextra -O3 -fno-semantic-interposition)
+
+# The pair loop runs ~15% fewer instructions with AVX2 + FMA (bench/README.md):
+# used when the build machine has them; -DLUBECLM_ARCH_FLAGS="" (portable) or
+# "-march=native" overrides.
+if(NOT DEFINED LUBECLM_ARCH_FLAGS)
+  include(CheckCXXSourceRuns)
+  check_cxx_source_runs("int main() { __builtin_cpu_init();
+    return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+    LUBECLM_CPU_HAS_AVX2_FMA)
+  if(LUBECLM_CPU_HAS_AVX2_FMA)
+    set(arch_default "-march=x86-64-v3")
+  else()
+    set(arch_default "")
+  endif()
+  set(LUBECLM_ARCH_FLAGS "${arch_default}" CACHE STRING "Instruction-set flags of the plugin")
+endif()
+separate_arguments(lubeclm_arch UNIX_COMMAND "${LUBECLM_ARCH_FLAGS}")
+target_compile_options(lubricateclmplugin PRIVATE ${lubeclm_arch})
+message(STATUS "lubricate/clm plugin instruction set: ${LUBECLM_ARCH_FLAGS}")

@@ -108,10 +108,46 @@ struct SerialSink : ForceTorqueSink {
 
 }    // namespace
 
+double PairLubricateCLM::drag_factor() const
+{
+  return 6.0 * MY_PI * eta * force->vxmu2f;
+}
+
+double PairLubricateCLM::spin_factor() const
+{
+  return 8.0 * MY_PI * eta * force->vxmu2f;
+}
+
+void PairLubricateCLM::pack_atoms()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  if (static_cast<int>(packed.size()) < nall) packed.resize(atom->nmax > nall ? atom->nmax : nall);
+  double **x = atom->x, **v = atom->v, *radius = atom->radius;
+  int *type = atom->type;
+  for (int i = 0; i < nall; i++) {
+    PackedAtom &p = packed[i];
+    p.x[0] = x[i][0];
+    p.x[1] = x[i][1];
+    p.x[2] = x[i][2];
+    p.radius = radius[i];
+    p.v[0] = v[i][0];
+    p.v[1] = v[i][1];
+    p.v[2] = v[i][2];
+    p.type = type[i];
+  }
+}
+
+double PairLubricateCLM::memory_usage()
+{
+  return Pair::memory_usage() + packed.capacity() * sizeof(PackedAtom) +
+      (vatom_part ? static_cast<double>(nmax_part) * 6 * NPARTS * sizeof(double) : 0.0);
+}
+
 void PairLubricateCLM::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   clear_virial_parts();
+  pack_atoms();
   SerialSink sink;
   sink.f = atom->f;
   sink.torque = atom->torque;
@@ -391,7 +427,7 @@ void PairLubricateCLM::check_timestep()
                        dt_now, contact_dt, i, j);
       if (eta <= 0.0) continue;
       const PairGeometry g = geometry(maxrad[i], maxrad[j]);
-      const double drag = 6.0 * MY_PI * eta * force->vxmu2f * resistance(g.coeffs, g.hmin).squeeze_i;
+      const double drag = drag_factor() * resistance(g.coeffs, g.hmin).squeeze_i;
       const double lube_dt = m / drag;
       if (dt_now > lube_dt && comm->me == 0)
         error->warning(FLERR,
@@ -590,12 +626,12 @@ double PairLubricateCLM::single(int i, int j, int itype, int jtype, double rsq,
   if (eta > 0.0 && h < g.hmax) {
     const double wij[3] = {omega[i][0] - omega[j][0], omega[i][1] - omega[j][1],
                            omega[i][2] - omega[j][2]};
-    double fi[3], fj[3], ti[3], tj[3], ftan_i[3], ftan_j[3];
-    lubrication(sep, radi, radj, g, vij, wij, fi, fj, ti, tj, ftan_i, ftan_j);
-    const double fn_lube = dot3(fi, del) * rinv;
+    const LubricationForces l =
+        lubrication(sep, radi, radj, g, vij, wij, drag_factor(), spin_factor());
+    const double fn_lube = dot3(l.fi, del) * rinv;
     fforce += fn_lube * rinv;
     svector[FN_LUBE] = fn_lube;
-    svector[FT_LUBE] = std::sqrt(dot3(ftan_i, ftan_i));
+    svector[FT_LUBE] = std::sqrt(dot3(l.ftan_i, l.ftan_i));
   }
   return energy;
 }

@@ -19,6 +19,14 @@
 #include "contact_law.h"
 #include "lubrication_law.h"
 
+// the per-pair laws are inlined into the pair loop even where the compiler's
+// size heuristics would not (a call costs a struct of 15 doubles via memory)
+#if defined(__GNUC__)
+#define LUBECLM_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define LUBECLM_ALWAYS_INLINE inline
+#endif
+
 namespace LAMMPS_NS {
 
 class PairLubricateCLM : public Pair {
@@ -39,6 +47,7 @@ class PairLubricateCLM : public Pair {
   double single(int, int, int, int, double, double, double, double &) override;
   void *extract(const char *, int &) override;
   double atom2cut(int) override;
+  double memory_usage() override;
   double radii2cut(double, double) override;
 
   // per-pair quantities of single(), in svector (doc: "Output info")
@@ -104,9 +113,19 @@ class PairLubricateCLM : public Pair {
   void check_timestep();
   void warn_overlaps();
 
+  // what the pair loop reads of a partner besides omega, in one cache line
+  // instead of five arrays; refilled from atom->x, v, radius, type each step
+  struct alignas(64) PackedAtom {
+    double x[3], radius, v[3];
+    int type;
+  };
+  std::vector<PackedAtom> packed;
+  void pack_atoms();
+
   void allocate();
   void clear_virial_parts();
   template <class Sink> void eval(int iifrom, int iito, Sink &sink);
+  template <bool TALLY, class Sink> void eval_pairs(int iifrom, int iito, Sink &sink);
 
  public:
   // used by the sinks of eval(): a tally of one part of the virial, and
@@ -116,10 +135,17 @@ class PairLubricateCLM : public Pair {
                   const double del[3]);
 
  protected:
-  void lubrication(const LubeCLM::Separation &sep, double radi, double radj, const PairGeometry &g,
-                   const double vij[3],
-                   const double wij[3], double fi[3], double fj[3], double ti[3], double tj[3],
-                   double ftan_i[3], double ftan_j[3]) const;
+  // lubrication of one pair: forces and torques on i and on j, and the
+  // tangential force on i (whose lever arm gives the torques)
+  struct LubricationForces {
+    double fi[3], fj[3], ti[3], tj[3], ftan_i[3];
+  };
+  // 6 pi eta and 8 pi eta in force units (eta may change during a run: fix adapt)
+  double drag_factor() const;
+  double spin_factor() const;
+  LUBECLM_ALWAYS_INLINE LubricationForces lubrication(const LubeCLM::Separation &sep, double radi, double radj,
+                                       const PairGeometry &g, const double vij[3],
+                                       const double wij[3], double drag, double spin) const;
   const double *history_of(int i, int j);
 };
 

@@ -17,7 +17,6 @@
 #include "error.h"
 #include "fix_neigh_history.h"
 #include "force.h"
-#include "math_const.h"
 #include "neigh_list.h"
 #include "pair_lubricate_clm.h"
 #include "update.h"
@@ -25,6 +24,11 @@
 #include <cmath>
 
 namespace LAMMPS_NS {
+
+// a row of a per-atom 3-vector array (atom->omega[0] viewed as N rows)
+struct Triple {
+  double x, y, z;
+};
 
 // forces and torques of a pair added to per-atom arrays (the atom's own, or
 // a thread's copy), and what the loop noticed
@@ -59,14 +63,14 @@ inline double global_virial_weight(int i, int j, int nlocal, int newton_pair)
 }
 
 /* ----------------------------------------------------------------------
-   lubrication of one pair: forces, torques, and the tangential forces
-   (whose lever arm gives the torques) on i and on j
+   lubrication of one pair (returned by value: no output pointers that the
+   compiler must assume to alias the atom arrays)
 ------------------------------------------------------------------------- */
 
-inline void PairLubricateCLM::lubrication(const LubeCLM::Separation &sep, double radi, double radj,
-                                   const PairGeometry &g, const double vij[3],
-                                   const double wij[3], double fi[3], double fj[3], double ti[3],
-                                   double tj[3], double ftan_i[3], double ftan_j[3]) const
+LUBECLM_ALWAYS_INLINE PairLubricateCLM::LubricationForces
+PairLubricateCLM::lubrication(const LubeCLM::Separation &sep, double radi, double radj,
+                              const PairGeometry &g, const double vij[3], const double wij[3],
+                              double drag, double spin) const
 {
   const double h = sep.r - radi - radj;
   const double heff = std::max(h, g.hmin);
@@ -75,60 +79,75 @@ inline void PairLubricateCLM::lubrication(const LubeCLM::Separation &sep, double
   const double n[3] = {sep.del[0] * sep.rinv, sep.del[1] * sep.rinv, sep.del[2] * sep.rinv};
   const double vn = LubeCLM::dot3(vij, n);
   const double wn = LubeCLM::dot3(wij, n);
-  const double drag = 6.0 * MathConst::MY_PI * eta * force->vxmu2f;
-  const double spin = 8.0 * MathConst::MY_PI * eta * force->vxmu2f;
+  LubricationForces out;
 
   // on i; on j the same with the resistances of j (for the symmetric
   // Jeffrey-Onishi set that is exactly minus the force on i)
   const double shear_i = -drag * res.shear_i, squeeze_i = -drag * res.squeeze_i * vn;
+  double vt[3];
   for (int k = 0; k < 3; k++) {
-    const double vt = vij[k] - vn * n[k];
-    ftan_i[k] = shear_i * vt;
-    fi[k] = squeeze_i * n[k] + ftan_i[k];
+    vt[k] = vij[k] - vn * n[k];
+    out.ftan_i[k] = shear_i * vt[k];
+    out.fi[k] = squeeze_i * n[k] + out.ftan_i[k];
   }
+  double ftan_j[3];
   if (g.coeffs.shared_gap) {
     for (int k = 0; k < 3; k++) {
-      ftan_j[k] = -ftan_i[k];
-      fj[k] = -fi[k];
+      ftan_j[k] = -out.ftan_i[k];
+      out.fj[k] = -out.fi[k];
     }
   } else {
     const double shear_j = drag * res.shear_j, squeeze_j = drag * res.squeeze_j * vn;
     for (int k = 0; k < 3; k++) {
-      const double vt = vij[k] - vn * n[k];
-      ftan_j[k] = shear_j * vt;
-      fj[k] = squeeze_j * n[k] + ftan_j[k];
+      ftan_j[k] = shear_j * vt[k];
+      out.fj[k] = squeeze_j * n[k] + ftan_j[k];
     }
   }
 
   // lever arm of the tangential force (at the surface, facing the partner)
   double ni_x_f[3], nj_x_f[3];
-  LubeCLM::cross3(n, ftan_i, ni_x_f);
+  LubeCLM::cross3(n, out.ftan_i, ni_x_f);
   LubeCLM::cross3(n, ftan_j, nj_x_f);
   const double pump_i = -spin * radi * radi * radi * res.pump_i;
   const double pump_j = spin * radj * radj * radj * res.pump_j;
   for (int k = 0; k < 3; k++) {
     const double wt = wij[k] - wn * n[k];
-    ti[k] = -radi * ni_x_f[k] + pump_i * wt;
-    tj[k] = radj * nj_x_f[k] + pump_j * wt;
+    out.ti[k] = -radi * ni_x_f[k] + pump_i * wt;
+    out.tj[k] = radj * nj_x_f[k] + pump_j * wt;
   }
+  return out;
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the pair loop; the tallies (energy, virial and its split) are compiled
+   in only for the steps that ask for them
+------------------------------------------------------------------------- */
 
 template <class Sink> void PairLubricateCLM::eval(int iifrom, int iito, Sink &sink)
+{
+  if (evflag)
+    eval_pairs<true>(iifrom, iito, sink);
+  else
+    eval_pairs<false>(iifrom, iito, sink);
+}
+
+template <bool TALLY, class Sink> void PairLubricateCLM::eval_pairs(int iifrom, int iito, Sink &sink)
 {
   // the spring advances only on real steps, not while setup evaluates forces
   const auto mode = update->setupflag ? LubeCLM::HistoryMode::Hold : LubeCLM::HistoryMode::Advance;
 
-  double **x = atom->x;
-  double **v = atom->v;
-  double **omega = atom->omega;
-  double *radius = atom->radius;
-  int *type = atom->type;
+  const PackedAtom *atoms = packed.data();
+  // LAMMPS stores per-atom vectors contiguously: one load per partner, not two
+  const Triple *omega = reinterpret_cast<const Triple *>(atom->omega[0]);
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const bool lubricated = eta > 0.0;
   const bool symmetric = resistance_set == LubeCLM::ResistanceSet::JeffreyOnishi;
+  const bool split_virial = TALLY && vflag_either;
+  const bool energy = TALLY && eflag_either;
+  const double drag = drag_factor(), spin = spin_factor();
+  const double step = dt;
+  const LubeCLM::FrictionRule rule = friction_rule;
 
   int *ilist = list->ilist;
   int *numneigh = list->numneigh;
@@ -138,37 +157,46 @@ template <class Sink> void PairLubricateCLM::eval(int iifrom, int iito, Sink &si
 
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
-    const int itype = type[i];
-    const double radi = radius[i];
+    const PackedAtom &ai = atoms[i];
+    const int itype = ai.type;
+    const double radi = ai.radius;
+    const double xi[3] = {ai.x[0], ai.x[1], ai.x[2]};
+    const double vi[3] = {ai.v[0], ai.v[1], ai.v[2]};
+    const double wi[3] = {omega[i].x, omega[i].y, omega[i].z};
+    const double *cutsqi = cutsq[itype];
     int *touch = firsttouch[i];
     double *allshear = firstshear[i];
     int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    // what i receives from all its partners, added once after the loop
+    double fsum[3] = {0.0, 0.0, 0.0}, tsum[3] = {0.0, 0.0, 0.0};
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const int jtype = type[j];
-      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const PackedAtom &aj = atoms[j];
+      const double del[3] = {xi[0] - aj.x[0], xi[1] - aj.x[1], xi[2] - aj.x[2]};
       const double rsq = LubeCLM::dot3(del, del);
-      const double radj = radius[j];
+      const double radj = aj.radius;
       const double radsum = radi + radj;
       const bool in_contact = rsq < radsum * radsum;
-      double *shear = &allshear[3 * jj];
+      const int jtype = aj.type;
 
       if (!in_contact) {
         if (touch[jj]) {    // the contact opened: forget its spring
           touch[jj] = 0;
+          double *shear = &allshear[3 * jj];
           shear[0] = shear[1] = shear[2] = 0.0;
         }
         // beyond the cut-off of the largest radii of the two types: done
-        if (!lubricated || rsq >= cutsq[itype][jtype]) continue;
+        if (!lubricated || rsq >= cutsqi[jtype]) continue;
       }
       PairGeometry scratch;
       const PairGeometry &g = geometry_of(itype, jtype, radi, radj, scratch);
       const double rlub = radsum + g.hmax;
       if (!in_contact && rsq >= rlub * rlub) continue;
-      if (rsq == 0.0) error->one(FLERR, "Pair lubricate/clm: atoms {} and {} are at the same position",
-                                 atom->tag[i], atom->tag[j]);
+      if (rsq == 0.0)
+        error->one(FLERR, "Pair lubricate/clm: atoms {} and {} are at the same position",
+                   atom->tag[i], atom->tag[j]);
 
       // built by hand rather than by separation(): rsq is known, and 1/rsq is
       // needed (and computed) only for contacts
@@ -180,7 +208,7 @@ template <class Sink> void PairLubricateCLM::eval(int iifrom, int iito, Sink &si
       sep.r = std::sqrt(rsq);
       sep.rinv = 1.0 / sep.r;
       const double r = sep.r, rinv = sep.rinv;
-      const double vij[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+      const double vij[3] = {vi[0] - aj.v[0], vi[1] - aj.v[1], vi[2] - aj.v[2]};
 
       double fi[3] = {0.0, 0.0, 0.0};     // force on i
       double fj[3] = {0.0, 0.0, 0.0};     // force on j
@@ -190,6 +218,7 @@ template <class Sink> void PairLubricateCLM::eval(int iifrom, int iito, Sink &si
 
       if (in_contact) {
         touch[jj] = 1;
+        double *shear = &allshear[3 * jj];
         if (radsum - r > g.overlap_warn) sink.deep_overlap = true;
         // relative velocity of the surfaces at the contact point
         sep.rsqinv = 1.0 / rsq;
@@ -197,21 +226,21 @@ template <class Sink> void PairLubricateCLM::eval(int iifrom, int iito, Sink &si
         const double vnnr = LubeCLM::dot3(vij, del);
         const double vt[3] = {vij[0] - del[0] * vnnr * rsqinv, vij[1] - del[1] * vnnr * rsqinv,
                               vij[2] - del[2] * vnnr * rsqinv};
-        const double wr[3] = {(radi * omega[i][0] + radj * omega[j][0]) * rinv,
-                              (radi * omega[i][1] + radj * omega[j][1]) * rinv,
-                              (radi * omega[i][2] + radj * omega[j][2]) * rinv};
+        const double wr[3] = {(radi * wi[0] + radj * omega[j].x) * rinv,
+                              (radi * wi[1] + radj * omega[j].y) * rinv,
+                              (radi * wi[2] + radj * omega[j].z) * rinv};
         const double vtr[3] = {vt[0] - (del[2] * wr[1] - del[1] * wr[2]),
                                vt[1] - (del[0] * wr[2] - del[2] * wr[0]),
                                vt[2] - (del[1] * wr[0] - del[0] * wr[1])};
         const LubeCLM::ContactCoeffs cc = {kn[itype][jtype], kt[itype][jtype], mu[itype][jtype],
                                            fcl[itype][jtype]};
         const LubeCLM::ContactForce c =
-            LubeCLM::contact_force(cc, friction_rule, sep, radsum, vtr, dt, shear, mode);
+            LubeCLM::contact_force(cc, rule, sep, radsum, vtr, step, shear, mode);
         for (int k = 0; k < 3; k++) {
           fi[k] = del[k] * c.fn_over_r + c.ft[k];
           fj[k] = -fi[k];
         }
-        if (vflag_either) {
+        if (split_virial) {
           const double fnormal[3] = {del[0] * c.fn_over_r, del[1] * c.fn_over_r, del[2] * c.fn_over_r};
           sink.part(CONTACT_NORMAL, i, j, nlocal, newton_pair, fnormal, del);
           sink.part(CONTACT_TANGENTIAL, i, j, nlocal, newton_pair, c.ft, del);
@@ -222,34 +251,35 @@ template <class Sink> void PairLubricateCLM::eval(int iifrom, int iito, Sink &si
           ti[k] = -radi * (rinv * tor[k]);
           tj[k] = -radj * (rinv * tor[k]);
         }
-        if (eflag_either) {
+        if (energy) {
           const double delta = radsum - r;
           evdwl = 0.5 * cc.kn * delta * delta + 0.5 * cc.kt * LubeCLM::dot3(shear, shear);
         }
       }
 
       if (lubricated && r - radsum < g.hmax) {
-        const double wij[3] = {omega[i][0] - omega[j][0], omega[i][1] - omega[j][1],
-                               omega[i][2] - omega[j][2]};
-        double fli[3], flj[3], tli[3], tlj[3], ftan_i[3], ftan_j[3];
-        lubrication(sep, radi, radj, g, vij, wij, fli, flj, tli, tlj, ftan_i, ftan_j);
+        const double wij[3] = {wi[0] - omega[j].x, wi[1] - omega[j].y, wi[2] - omega[j].z};
+        const LubricationForces l = lubrication(sep, radi, radj, g, vij, wij, drag, spin);
         for (int k = 0; k < 3; k++) {
-          fi[k] += fli[k];
-          fj[k] += flj[k];
-          ti[k] += tli[k];
-          tj[k] += tlj[k];
+          fi[k] += l.fi[k];
+          fj[k] += l.fj[k];
+          ti[k] += l.ti[k];
+          tj[k] += l.tj[k];
         }
-        if (vflag_either) {
-          const double fpair[3] = {0.5 * (fli[0] - flj[0]), 0.5 * (fli[1] - flj[1]),
-                                   0.5 * (fli[2] - flj[2])};
+        if (split_virial) {
+          const double fpair[3] = {0.5 * (l.fi[0] - l.fj[0]), 0.5 * (l.fi[1] - l.fj[1]),
+                                   0.5 * (l.fi[2] - l.fj[2])};
           sink.part(FLUID, i, j, nlocal, newton_pair, fpair, del);
         }
       }
 
-      sink.add(i, fi, ti);
+      for (int k = 0; k < 3; k++) {
+        fsum[k] += fi[k];
+        tsum[k] += ti[k];
+      }
       if (newton_pair || j < nlocal) sink.add(j, fj, tj);
 
-      if (evflag) {
+      if (TALLY) {
         // the pair force of the virial; the poly set is not equal and
         // opposite, so its two halves are averaged (as a full list would)
         double fpair[3] = {fi[0], fi[1], fi[2]};
@@ -258,6 +288,7 @@ template <class Sink> void PairLubricateCLM::eval(int iifrom, int iito, Sink &si
         sink.tally(i, j, nlocal, newton_pair, evdwl, fpair, del);
       }
     }
+    sink.add(i, fsum, tsum);
   }
 }
 

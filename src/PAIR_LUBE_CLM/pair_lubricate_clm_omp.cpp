@@ -78,6 +78,7 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   clear_virial_parts();
+  pack_atoms();
 
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = comm->nthreads;
