@@ -74,7 +74,9 @@ def pair_lines(style):
     """(commands before the box, pair commands) of a style"""
     if style in ("clm", "clm/omp"):
         name = "lubricate/clm" if style == "clm" else "lubricate/clm/omp"
-        package = "package omp 2\n" if style == "clm/omp" else ""
+        # with the OPENMP package, the integrator and the neighbour build run
+        # threaded too, as `-sf omp` would make them
+        package = "package omp 2\nsuffix omp\n" if style == "clm/omp" else ""
         return (package + "newton on\n", f"pair_style {name} {ETA} hmin {HMIN} hmax {HMAX}\n"
                 f"pair_coeff * * {KN} {KT} {MU} 0.0\n")
     lines = [f"pair_style hybrid/overlay gran/hooke/history {KN} {KT} 0.0 0.0 {MU} 0 "

@@ -118,13 +118,17 @@ double PairLubricateCLM::spin_factor() const
   return 8.0 * MY_PI * eta * force->vxmu2f;
 }
 
-void PairLubricateCLM::pack_atoms()
+void PairLubricateCLM::reserve_packed()
 {
   const int nall = atom->nlocal + atom->nghost;
   if (static_cast<int>(packed.size()) < nall) packed.resize(atom->nmax > nall ? atom->nmax : nall);
+}
+
+void PairLubricateCLM::pack_atoms(int from, int to)
+{
   double **x = atom->x, **v = atom->v, *radius = atom->radius;
   int *type = atom->type;
-  for (int i = 0; i < nall; i++) {
+  for (int i = from; i < to; i++) {
     PackedAtom &p = packed[i];
     p.x[0] = x[i][0];
     p.x[1] = x[i][1];
@@ -147,7 +151,8 @@ void PairLubricateCLM::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   clear_virial_parts();
-  pack_atoms();
+  reserve_packed();
+  pack_atoms(0, atom->nlocal + atom->nghost);
   SerialSink sink;
   sink.f = atom->f;
   sink.torque = atom->torque;

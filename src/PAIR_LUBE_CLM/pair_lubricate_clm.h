@@ -120,7 +120,8 @@ class PairLubricateCLM : public Pair {
     int type;
   };
   std::vector<PackedAtom> packed;
-  void pack_atoms();
+  void reserve_packed();                 // room for all owned and ghost atoms
+  void pack_atoms(int from, int to);
 
   void allocate();
   void clear_virial_parts();

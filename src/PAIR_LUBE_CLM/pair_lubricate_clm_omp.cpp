@@ -14,6 +14,7 @@
 #include "thr_data.h"
 #include "timer.h"
 
+#include <algorithm>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -78,7 +79,7 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   clear_virial_parts();
-  pack_atoms();
+  reserve_packed();
 
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = comm->nthreads;
@@ -97,6 +98,13 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
     ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
+
+    // each thread packs its share of the partner data; all of it is read below
+    const int chunk = (nall + nthreads - 1) / nthreads;
+    pack_atoms(std::min(nall, tid * chunk), std::min(nall, (tid + 1) * chunk));
+#if defined(_OPENMP)
+#pragma omp barrier
+#endif
 
     ThreadSink sink;
     sink.f = thr->get_f();
