@@ -11,6 +11,7 @@ add_library(lubricateclmplugin MODULE
   fix_nonaffine_clm.cpp
   compute_vcorr_clm.cpp
   fix_flipv_clm.cpp
+  fix_deform_stress_clm.cpp
 )
 target_link_libraries(lubricateclmplugin PRIVATE lammps lubeclm_kernels)
 # the /omp style builds on LAMMPS's OPENMP package (ThrOMP, FixOMP)
