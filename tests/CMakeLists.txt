@@ -6,6 +6,9 @@ find_package(GTest REQUIRED)
 add_executable(test_kernels test_kernels.cpp)
 target_link_libraries(test_kernels PRIVATE lubeclm_kernels GTest::gtest_main)
 add_test(NAME kernels COMMAND test_kernels)
+add_executable(test_stress_controller test_stress_controller.cpp)
+target_link_libraries(test_stress_controller PRIVATE lubeclm_kernels GTest::gtest_main)
+add_test(NAME stress_controller COMMAND test_stress_controller)
 
 # LAMMPS-backed tests share a session helper and an MPI-aware gtest main
 add_library(lubeclm_testing STATIC lammps_session.cpp mpi_gtest_main.cpp)
@@ -38,6 +41,7 @@ lubeclm_lammps_test(invariants 2 test_invariants.cpp)
 lubeclm_lammps_test(computes 2 test_computes.cpp)
 lubeclm_lammps_test(nonaffine 2 test_nonaffine.cpp)
 lubeclm_lammps_test(vcorr 2 test_vcorr.cpp)
+lubeclm_lammps_test(stress_control 2 test_stress_control.cpp)
 
 add_subdirectory(model)
 
