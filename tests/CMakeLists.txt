@@ -60,6 +60,22 @@ set_tests_properties(example_shear_short PROPERTIES ENVIRONMENT "${LUBECLM_MPI_E
   PASS_REGULAR_EXPRESSION "Loop time of .* on 2 procs for 2000 steps"
   FAIL_REGULAR_EXPRESSION "ERROR|nan|inf ")
 
+# the stress-control example, short, on 2 ranks, in both modes
+set(stress_dir ${CMAKE_CURRENT_BINARY_DIR}/example_stress_control)
+configure_file(${PROJECT_SOURCE_DIR}/examples/stress_control/in.stress_control
+               ${stress_dir}/in.stress_control COPYONLY)
+foreach(control stress rate)
+  add_test(NAME example_stress_control_${control}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:lmp>
+                   -in in.stress_control -log none -var control ${control} -var strain 0.01
+                   -var N 300 -var packing ${example_dir}/in.packing
+                   -var plugin $<TARGET_FILE:lubricateclmplugin>
+           WORKING_DIRECTORY ${stress_dir})
+  set_tests_properties(example_stress_control_${control} PROPERTIES ENVIRONMENT "${LUBECLM_MPI_ENV}"
+    PROCESSORS 2 PASS_REGULAR_EXPRESSION "Loop time of .* on 2 procs for 2000 steps"
+    FAIL_REGULAR_EXPRESSION "ERROR|nan|inf ")
+endforeach()
+
 # analysis scripts (Debian's python3 with numpy/scipy)
 set(LUBECLM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python 3 with numpy, scipy and matplotlib")
 add_test(NAME analysis_force_pdf

@@ -1,0 +1,85 @@
+#!/usr/bin/python3
+"""Plot sweep.csv (sweep.py): gdot/gdot_0 and eta_r against sigma_xy/P*, imposed
+stress and imposed rate, with the constitutive model's S-curve
+(lubeclm-model flow --control pressure: the whole curve, stable and unstable).
+
+    ./plot_sweep.py sweep.csv --model ../../build/lubeclm-model --phi 0.56
+"""
+import argparse
+import csv
+import io
+import os
+import subprocess
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def model_curve(model, params, phi):
+    out = subprocess.run([model, "flow", "--params", params, "--phi", str(phi)],
+                         check=True, capture_output=True, text=True).stdout
+    rows = list(csv.DictReader(io.StringIO(out)))
+    # split into runs of equal branch, for solid (stable) / dashed (unstable) lines
+    runs, current = [], []
+    for r in rows:
+        if current and r["branch"] != current[-1]["branch"]:
+            runs.append(current)
+            current = [current[-1]]    # joined lines
+        current.append(r)
+    if current:
+        runs.append(current)
+    return runs
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("csv")
+    p.add_argument("--model", default=os.path.join(HERE, "../../build/lubeclm-model"))
+    p.add_argument("--params", default=os.path.join(HERE, "../model/ness_sun_2016.params"))
+    p.add_argument("--phi", type=float, default=0.56)
+    p.add_argument("--output", default=None, help="PNG (default: next to the CSV)")
+    args = p.parse_args()
+    rows = list(csv.DictReader(open(args.csv)))
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4.2))
+    for control, style, label in (("stress", dict(fmt="o", color="C0"), "imposed stress"),
+                                  ("rate", dict(fmt="s", color="C3", mfc="none"), "imposed rate")):
+        sel = [r for r in rows if r["control"] == control]
+        if not sel:
+            continue
+        x = [float(r["sigma_hat"]) for r in sel]
+        xe = [float(r["sigma_hat_err"]) for r in sel]
+        ax1.errorbar(x, [float(r["rate_hat"]) for r in sel], xerr=xe,
+                     yerr=[float(r["rate_hat_err"]) for r in sel], label=f"DEM, {label}", **style)
+        ax2.errorbar(x, [float(r["eta_r"]) for r in sel], xerr=xe,
+                     yerr=[float(r["eta_r_err"]) for r in sel], label=f"DEM, {label}", **style)
+    first = {True: True, False: True}
+    for run in model_curve(args.model, args.params, args.phi):
+        stable = run[0]["stable"] in ("1", "true", "yes")
+        s = [float(r["sigma_xy"]) for r in run]
+        kw = dict(color="k", lw=1.2, ls="-" if stable else "--")
+        lab = ("model, stable" if stable else "model, unstable") if first[stable] else None
+        first[stable] = False
+        ax1.plot(s, [float(r["gdot_over_gdot0"]) for r in run], label=lab, **kw)
+        ax2.plot(s, [float(r["eta_r"]) for r in run], **kw)
+    for ax in (ax1, ax2):
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel(r"$\sigma_{xy}/P^*$")
+        ax.set_xlim(0.01, 100)
+    ax1.set_ylabel(r"$\dot\gamma/\dot\gamma_0$")
+    ax2.set_ylabel(r"$\eta_r$")
+    ax1.set_ylim(1e-3, 10)
+    ax1.legend(fontsize=8)
+    ax1.set_title(f"phi = {args.phi}")
+    fig.tight_layout()
+    out = args.output or os.path.splitext(args.csv)[0] + ".png"
+    fig.savefig(out, dpi=120)
+    print("wrote", out)
+
+
+if __name__ == "__main__":
+    main()
