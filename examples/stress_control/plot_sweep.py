@@ -58,7 +58,7 @@ def main():
                      yerr=[float(r["eta_r_err"]) for r in sel], label=f"DEM, {label}", **style)
     first = {True: True, False: True}
     for run in model_curve(args.model, args.params, args.phi):
-        stable = run[0]["stable"] in ("1", "true", "yes")
+        stable = run[-1]["stable"] in ("1", "true", "yes")    # run[0] joins the previous run
         s = [float(r["sigma_xy"]) for r in run]
         kw = dict(color="k", lw=1.2, ls="-" if stable else "--")
         lab = ("model, stable" if stable else "model, unstable") if first[stable] else None
@@ -69,9 +69,10 @@ def main():
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel(r"$\sigma_{xy}/P^*$")
-        ax.set_xlim(0.01, 100)
+        ax.set_xlim(0.01, 300)
     ax1.set_ylabel(r"$\dot\gamma/\dot\gamma_0$")
     ax2.set_ylabel(r"$\eta_r$")
+    ax2.set_ylim(10, 3000)
     ax1.set_ylim(1e-3, 10)
     ax1.legend(fontsize=8)
     ax1.set_title(f"phi = {args.phi}")

@@ -30,13 +30,14 @@ def expected_eta_r(sigma_hat):
     return math.exp(math.log(30.0) + math.log(800.0 / 30.0) * s / (1.0 + s))
 
 
-def run_point(args, control, value):
+def run_point(args, control, value, etar0=None):
     tag = f"{control}_{value:g}"
     var = ["-var", "control", control, "-var", "N", str(args.N), "-var", "phi", str(args.phi),
            "-var", "strain", str(args.strain), "-var", "seed", str(args.seed),
            "-var", "plugin", args.plugin]
     if control == "stress":
-        var += ["-var", "sigma_hat", f"{value:g}", "-var", "etar0", f"{expected_eta_r(value):.6g}"]
+        guess = etar0 if etar0 is not None else expected_eta_r(value)
+        var += ["-var", "sigma_hat", f"{value:g}", "-var", "etar0", f"{guess:.6g}"]
         datfile = f"stress_{args.phi}_{value:g}_1.0.dat"
     else:
         var += ["-var", "rate_hat", f"{value:g}"]
@@ -75,6 +76,11 @@ def main():
     p.add_argument("--stress", default="0.05,0.1,0.2,0.3,0.5,0.8,1.3,2,4,10",
                    help="imposed sigma_xy/P* values")
     p.add_argument("--rate", default="0.01,0.03,0.1,0.3,1", help="imposed gdot/gdot_0 values")
+    p.add_argument("--etar0", default=None,
+                   help="expected eta_r of each --stress value (default: a rough guess); only "
+                        "sets F_CL, hence the rate, St and the strain a run reaches")
+    p.add_argument("--append", action="store_true",
+                   help="merge into an existing --output (rows of the same point are replaced)")
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--workdir", default=HERE)
     p.add_argument("--output", default=os.path.join(HERE, "sweep.csv"))
@@ -92,13 +98,22 @@ def main():
         raise RuntimeError(f"no F_CL in {log}")
     args.FCL_of = fcl_of
 
-    points = [("stress", float(v)) for v in args.stress.split(",")] + \
-             [("rate", float(v)) for v in args.rate.split(",")]
+    stress = [float(v) for v in args.stress.split(",") if v]
+    guesses = [float(v) for v in args.etar0.split(",")] if args.etar0 else [None] * len(stress)
+    if len(guesses) != len(stress):
+        p.error("--etar0 needs one value per --stress value")
+    points = [("stress", v, g) for v, g in zip(stress, guesses)] + \
+             [("rate", float(v), None) for v in args.rate.split(",") if v]
     rows = []
+    if args.append and os.path.exists(args.output):
+        new = {(c, v) for c, v, _ in points}
+        rows = [r for r in csv.DictReader(open(args.output))
+                if (r["control"], float(r["imposed"])) not in new]
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        for control, value, result in pool.map(lambda cv: run_point(args, *cv), points):
+        for control, value, result in pool.map(lambda cvg: run_point(args, *cvg), points):
             rows.append(dict(control=control, phi=args.phi, imposed=value, **result))
             print(control, value, {k: round(v, 5) for k, v in result.items()}, flush=True)
+    rows.sort(key=lambda r: (r["control"] != "stress", float(r["imposed"])))
     with open(args.output, "w", newline="") as out:
         writer = csv.DictWriter(out, fieldnames=list(rows[0].keys()))
         writer.writeheader()
