@@ -6,6 +6,9 @@ find_package(GTest REQUIRED)
 add_executable(test_kernels test_kernels.cpp)
 target_link_libraries(test_kernels PRIVATE lubeclm_kernels GTest::gtest_main)
 add_test(NAME kernels COMMAND test_kernels)
+add_executable(test_stress_controller test_stress_controller.cpp)
+target_link_libraries(test_stress_controller PRIVATE lubeclm_kernels GTest::gtest_main)
+add_test(NAME stress_controller COMMAND test_stress_controller)
 
 # LAMMPS-backed tests share a session helper and an MPI-aware gtest main
 add_library(lubeclm_testing STATIC lammps_session.cpp mpi_gtest_main.cpp)
@@ -38,6 +41,7 @@ lubeclm_lammps_test(invariants 2 test_invariants.cpp)
 lubeclm_lammps_test(computes 2 test_computes.cpp)
 lubeclm_lammps_test(nonaffine 2 test_nonaffine.cpp)
 lubeclm_lammps_test(vcorr 2 test_vcorr.cpp)
+lubeclm_lammps_test(stress_control 2 test_stress_control.cpp)
 
 add_subdirectory(model)
 
@@ -55,6 +59,22 @@ add_test(NAME example_shear_short
 set_tests_properties(example_shear_short PROPERTIES ENVIRONMENT "${LUBECLM_MPI_ENV}" PROCESSORS 2
   PASS_REGULAR_EXPRESSION "Loop time of .* on 2 procs for 2000 steps"
   FAIL_REGULAR_EXPRESSION "ERROR|nan|inf ")
+
+# the stress-control example, short, on 2 ranks, in both modes
+set(stress_dir ${CMAKE_CURRENT_BINARY_DIR}/example_stress_control)
+configure_file(${PROJECT_SOURCE_DIR}/examples/stress_control/in.stress_control
+               ${stress_dir}/in.stress_control COPYONLY)
+foreach(control stress rate)
+  add_test(NAME example_stress_control_${control}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:lmp>
+                   -in in.stress_control -log none -var control ${control} -var strain 0.01
+                   -var N 300 -var packing ${example_dir}/in.packing
+                   -var plugin $<TARGET_FILE:lubricateclmplugin>
+           WORKING_DIRECTORY ${stress_dir})
+  set_tests_properties(example_stress_control_${control} PROPERTIES ENVIRONMENT "${LUBECLM_MPI_ENV}"
+    PROCESSORS 2 PASS_REGULAR_EXPRESSION "Loop time of .* on 2 procs for 2000 steps"
+    FAIL_REGULAR_EXPRESSION "ERROR|nan|inf ")
+endforeach()
 
 # analysis scripts (Debian's python3 with numpy/scipy)
 set(LUBECLM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python 3 with numpy, scipy and matplotlib")
