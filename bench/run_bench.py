@@ -13,7 +13,7 @@ Matom-step/s, the Pair share, the memory per rank, the ratio (a)/(b), and the ti
 strain at the main example's parameters (gdot = 0.05, dt = 1e-4).
 
     bench/run_bench.py [--sizes 1000 5000 20000 100000] [--phis 0.55 0.58] [--repeats 3]
-                       [--steps 2000] [--lmp build/lmp] [--plugin build/lubricateclmplugin.so]
+                       [--steps 2000] [--skin 0.1] [--lmp build/lmp] [--plugin build/lubricateclmplugin.so]
                        [--csv bench/results.csv]
 
 Packings are made once by examples/shear/in.packing and cached in bench/work/.
@@ -100,7 +100,7 @@ def bench_script(args, data, style, steps):
         fh.write("plugin load ${plugin}\n" + newton +
                  "units lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
                  f"read_data {data}\n" + pair +
-                 f"neighbor {SKIN} bin\nneigh_modify delay 0 every 1 check yes\n"
+                 f"neighbor {args.skin} bin\nneigh_modify delay 0 every 1 check yes\n"
                  f"velocity all ramp vx 0.0 $({GDOT}*ly) y 0.0 $(ly) sum no\n"
                  f"fix integrate all nve/sphere\nfix shear all deform 1 xy erate {GDOT} remap v\n"
                  f"timestep {DT}\nthermo 1000\nrun {args.warmup} post no\nrun {steps}\n")
@@ -125,6 +125,7 @@ def main():
     p.add_argument("--atom-steps", type=float, default=4e6,
                    help="timed steps = min(--steps, max(200, this / N)): seconds per run")
     p.add_argument("--warmup", type=int, default=100)
+    p.add_argument("--skin", type=float, default=SKIN, help="neighbour skin (both styles)")
     p.add_argument("--styles", nargs="+", default=["stock", "clm", "clm/omp"])
     p.add_argument("--lmp", default=os.path.join(TOP, "build", "lmp"))
     p.add_argument("--plugin", default=os.path.join(TOP, "build", "lubricateclmplugin.so"))
