@@ -5,6 +5,7 @@ target_include_directories(lubeclm_kernels INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(lubricateclmplugin MODULE
   lubricateclmplugin.cpp
   pair_lubricate_clm.cpp
+  clm_parameter_file.cpp
   compute_stress_clm.cpp
   compute_contacts_clm.cpp
   pair_lubricate_clm_omp.cpp

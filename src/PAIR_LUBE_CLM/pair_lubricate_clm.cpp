@@ -5,6 +5,7 @@
 
 #include "pair_lubricate_clm.h"
 #include "pair_lubricate_clm_eval.h"
+#include "clm_parameter_file.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -17,6 +18,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
+#include "utils.h"
 
 #include <cmath>
 #include <cstring>
@@ -266,28 +268,50 @@ void PairLubricateCLM::settings(int narg, char **arg)
 
 /* ----------------------------------------------------------------------
    pair_coeff I J kn kt mu F_CL
+   pair_coeff I J file set [kn|kt|mu|fcl value ...]   (a named set, optionally overridden)
 ------------------------------------------------------------------------- */
 
 void PairLubricateCLM::coeff(int narg, char **arg)
 {
-  if (narg != 6)
-    error->all(FLERR,
-               "Incorrect args for pair coefficients: pair_coeff I J kn kt mu F_CL for "
-               "lubricate/clm takes 6 arguments, got {}",
-               narg);
+  const char *names[4] = {"kn", "kt", "mu", "F_CL"};
+  double value[4];
+  if (narg >= 3 && utils::is_double(arg[2])) {
+    if (narg != 6)
+      error->all(FLERR,
+                 "Incorrect args for pair coefficients: pair_coeff I J kn kt mu F_CL for "
+                 "lubricate/clm takes 6 arguments, got {}",
+                 narg);
+    for (int m = 0; m < 4; m++) value[m] = utils::numeric(FLERR, arg[2 + m], false, lmp);
+  } else {
+    if (narg < 4 || narg % 2)
+      error->all(FLERR,
+                 "Incorrect args for pair coefficients: pair_coeff I J file set [keyword value ...] "
+                 "for lubricate/clm, got {} arguments",
+                 narg);
+    const ClmParameterSet set = ClmParameterFile(lmp).read(arg[2], arg[3]);
+    value[0] = set.kn;
+    value[1] = set.kt;
+    value[2] = set.mu;
+    value[3] = set.fcl;
+    const char *keys[4] = {"kn", "kt", "mu", "fcl"};
+    for (int iarg = 4; iarg < narg; iarg += 2) {
+      int m = 0;
+      while (m < 4 && strcmp(arg[iarg], keys[m]) != 0) m++;
+      if (m == 4)
+        error->all(FLERR, "Unknown pair_coeff lubricate/clm keyword {} (kn, kt, mu or fcl)",
+                   arg[iarg]);
+      value[m] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    }
+  }
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
-  const char *names[4] = {"kn", "kt", "mu", "F_CL"};
-  double value[4];
-  for (int m = 0; m < 4; m++) {
-    value[m] = utils::numeric(FLERR, arg[2 + m], false, lmp);
+  for (int m = 0; m < 4; m++)
     if (value[m] < 0.0)
       error->all(FLERR, "Pair coeff lubricate/clm: {} = {} must be >= 0", names[m], value[m]);
-  }
   if (value[0] == 0.0) error->all(FLERR, "Pair coeff lubricate/clm: kn must be > 0");
 
   int count = 0;
