@@ -27,6 +27,17 @@ COLUMN = {"x": 1, "y": 2, "z": 3}
 STRAIN = 4
 
 
+def fit_msd(strain, msd, discard):
+    """(slope, intercept, their standard errors, samples used) of msd = D strain + b
+    over the samples with strain >= discard."""
+    use = strain >= discard
+    if use.sum() < 4:
+        raise ValueError(f"only {use.sum()} samples with strain >= {discard}: at least 4 are needed")
+    (slope, intercept), cov = np.polyfit(strain[use], msd[use], 1, cov=True)
+    se_slope, se_intercept = np.sqrt(np.diag(cov))
+    return slope, intercept, se_slope, se_intercept, use
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -44,11 +55,10 @@ def main():
         sys.exit(f"{args.file}: expected 5 columns (step and f_ID[*] of fix nonaffine/clm), "
                  f"got {data.shape[1]}")
     strain, msd = data[:, STRAIN], data[:, COLUMN[args.component]]
-    use = strain >= args.discard
-    if use.sum() < 4:
-        sys.exit(f"only {use.sum()} samples with strain >= {args.discard}: at least 4 are needed")
-    (slope, intercept), cov = np.polyfit(strain[use], msd[use], 1, cov=True)
-    se_slope, se_intercept = np.sqrt(np.diag(cov))
+    try:
+        slope, intercept, se_slope, se_intercept, use = fit_msd(strain, msd, args.discard)
+    except ValueError as e:
+        sys.exit(str(e))
 
     d2 = args.diameter**2
     print(f"samples fitted: {use.sum()} "
