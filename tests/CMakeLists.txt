@@ -38,6 +38,7 @@ lubeclm_lammps_test(invariants 2 test_invariants.cpp)
 lubeclm_lammps_test(computes 2 test_computes.cpp)
 lubeclm_lammps_test(nonaffine 2 test_nonaffine.cpp)
 lubeclm_lammps_test(vcorr 2 test_vcorr.cpp)
+lubeclm_lammps_test(parameter_file 1 test_parameter_file.cpp)
 
 add_subdirectory(model)
 
