@@ -42,23 +42,56 @@ lubeclm_lammps_test(parameter_file 1 test_parameter_file.cpp)
 
 add_subdirectory(model)
 
-# the main example, short, in a copy of its folder (it writes its output files
-# where it runs): it must run on 2 ranks and report no error or NaN
-set(example_dir ${CMAKE_CURRENT_BINARY_DIR}/example_shear)
-foreach(f in.shear_phi0.55 in.packing)
-  configure_file(${PROJECT_SOURCE_DIR}/examples/shear/${f} ${example_dir}/${f} COPYONLY)
-endforeach()
-add_test(NAME example_shear_short
-         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:lmp>
-                 -in in.shear_phi0.55 -log none -var strain 0.01 -var N 300
-                 -var plugin $<TARGET_FILE:lubricateclmplugin>
-         WORKING_DIRECTORY ${example_dir})
-set_tests_properties(example_shear_short PROPERTIES ENVIRONMENT "${LUBECLM_MPI_ENV}" PROCESSORS 2
-  PASS_REGULAR_EXPRESSION "Loop time of .* on 2 procs for 2000 steps"
-  FAIL_REGULAR_EXPRESSION "ERROR|nan|inf ")
-
 # analysis scripts (Debian's python3 with numpy/scipy)
 set(LUBECLM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python 3 with numpy, scipy and matplotlib")
+
+# Every example at its short CI setting, on 1 and 2 ranks, against its reference log
+# examples/<dir>/log.<date>.<name>.g++.<ranks> (tests/examples/compare_thermo.py: thermo
+# within one unit of the 5th printed digit). `make reference_logs` rewrites the logs.
+# (create_atoms random places atoms differently on 1 and 2 ranks: one reference each.)
+set(LUBECLM_REFERENCE_DATE 13Dec26)
+set(LUBECLM_EXAMPLES ${PROJECT_SOURCE_DIR}/examples)
+set(LUBECLM_REFERENCE_WRITERS)
+# lubeclm_example_test(name dir input copies lmp-args...): copies = ;-list of files
+# put in the run folder (NONE for none), input relative to it or absolute
+function(lubeclm_example_test name dir input copies)
+  foreach(np 1 2)
+    set(ref ${LUBECLM_EXAMPLES}/${dir}/log.${LUBECLM_REFERENCE_DATE}.${name}.g++.${np})
+    set(opts ${CMAKE_CURRENT_SOURCE_DIR}/examples/compare_thermo.py --ref ${ref} --ranks ${np}
+        --workdir ${CMAKE_CURRENT_BINARY_DIR}/example_runs/${name}.${np}
+        --mpiexec ${MPIEXEC_EXECUTABLE})
+    if(NOT copies STREQUAL "NONE")
+      list(APPEND opts --copy ${copies})
+    endif()
+    set(run -- $<TARGET_FILE:lmp> -in ${input} -var plugin $<TARGET_FILE:lubricateclmplugin>
+        ${ARGN})
+    add_test(NAME example_${name}_np${np} COMMAND ${LUBECLM_PYTHON} ${opts} ${run})
+    set_tests_properties(example_${name}_np${np} PROPERTIES ENVIRONMENT "${LUBECLM_MPI_ENV}"
+                         PROCESSORS ${np})
+    list(APPEND LUBECLM_REFERENCE_WRITERS COMMAND ${CMAKE_COMMAND} -E env ${LUBECLM_MPI_ENV}
+         ${LUBECLM_PYTHON} ${opts} --write ${run})
+  endforeach()
+  set(LUBECLM_REFERENCE_WRITERS ${LUBECLM_REFERENCE_WRITERS} PARENT_SCOPE)
+endfunction()
+
+set(shear_dir ${LUBECLM_EXAMPLES}/shear)
+lubeclm_example_test(shear_phi0.55 shear in.shear_phi0.55
+  "${shear_dir}/in.shear_phi0.55;${shear_dir}/in.packing;${shear_dir}/in.measure"
+  -var N 300 -var strain 0.01)
+set(example_vars -var exdir ${LUBECLM_EXAMPLES}
+    -var params ${PROJECT_SOURCE_DIR}/potentials/ness_sun_2016.clm -var N 300)
+lubeclm_example_test(flowcurve.viscous flowcurve ${LUBECLM_EXAMPLES}/flowcurve/in.flowcurve NONE
+  ${example_vars} -var set viscous -var fcl 2.356194490 -var strain 0.005 -var nout 100)
+lubeclm_example_test(flowcurve.onset_st1 flowcurve ${LUBECLM_EXAMPLES}/flowcurve/in.flowcurve NONE
+  ${example_vars} -var set onset_st1 -var gdot 0.3 -var strain 0.03 -var nout 100)
+lubeclm_example_test(flowcurve.onset_st300 flowcurve ${LUBECLM_EXAMPLES}/flowcurve/in.flowcurve
+  NONE ${example_vars} -var set onset_st300 -var gdot 90 -var dt 1e-6 -var strain 0.045
+  -var nout 50)
+lubeclm_example_test(constraint2d constraint2d ${LUBECLM_EXAMPLES}/constraint2d/in.constraint2d
+  NONE ${example_vars} -var t1 0.002 -var t2 0.004 -var strain 0.006 -var nout 100)
+add_custom_target(reference_logs ${LUBECLM_REFERENCE_WRITERS}
+  COMMENT "Rewriting the examples' reference logs" VERBATIM)
+
 add_test(NAME analysis_force_pdf
          COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_force_pdf.py)
 add_test(NAME analysis_fit_scripts

@@ -44,7 +44,7 @@ GDOT_A = 0.05    # regime (a): St fixed, F_CL varied
 # the three regimes of the seed: the set of PARAMS, timestep and the swept rates
 REGIMES = {
     "a": dict(set="viscous", dt=1e-4, rates=[0.01, 0.03, 0.1, 0.3, 1.0]),
-    "b": dict(set="onset_st1", dt=1e-4, rates=[0.03, 0.1, 0.3, 1.0, 3.0]),
+    "b": dict(set="onset_st1", dt=1e-4, rates=[0.1, 0.3, 1.0, 3.0]),
     "c": dict(set="onset_st300", dt=1e-6, rates=[0.03, 0.1, 0.3, 1.0]),
 }
 
@@ -99,28 +99,30 @@ def flow_point(regime, phi, rate, seed, study, sets, hmax=0.05):
 
 
 def points_of(study, only, sets):
+    """The points in the order they run: cheap and figure-critical first (regimes c and
+    b, the 2D constraint, then regime a at its two limits, its intermediate rates, and
+    the h_max points), so that a study stopped early still has every figure."""
     pts = []
-    for regime in "abc":
-        if regime not in only:
-            continue
-        for phi in study["phis"][regime]:
-            for rate in REGIMES[regime]["rates"]:
-                for seed in study["seeds"]:
-                    pts.append(flow_point(regime, phi, rate, seed, study, sets))
-        if regime == "a":
-            for phi in study["limit_phis"]:
-                for rate in (0.01, 1.0):
-                    for seed in study["seeds"]:
-                        pts.append(flow_point(regime, phi, rate, seed, study, sets))
-    if "hmax" in only:
-        for h in study["hmax"]:
-            for rate in (0.01, 1.0):
-                for seed in study["seeds"]:
-                    pts.append(flow_point("a", 0.55, rate, seed, study, sets, hmax=h))
+    for regime in "cb":
+        if regime in only:
+            pts += [flow_point(regime, phi, rate, seed, study, sets)
+                    for phi in study["phis"][regime] for rate in REGIMES[regime]["rates"]
+                    for seed in study["seeds"]]
     if "constraint2d" in only:
         pts.append(dict(name="constraint2d", kind="constraint2d", N=study["N"], seed=1,
                         steps=round(3.0 / (GDOT_A * 1e-4)), input="constraint2d/in.constraint2d",
                         var=dict(N=study["N"])))
+    if "a" in only:
+        rates = REGIMES["a"]["rates"]
+        limits = [rates[0], rates[-1]]
+        pts += [flow_point("a", phi, rate, seed, study, sets)
+                for phi in study["phis"]["a"] + study["limit_phis"] for rate in limits
+                for seed in study["seeds"]]
+        pts += [flow_point("a", phi, rate, seed, study, sets)
+                for phi in study["phis"]["a"] for rate in rates[1:-1] for seed in study["seeds"]]
+    if "hmax" in only:
+        pts += [flow_point("a", 0.55, rate, seed, study, sets, hmax=h)
+                for h in study["hmax"] for rate in (0.01, 1.0) for seed in study["seeds"]]
     return pts
 
 
@@ -249,6 +251,8 @@ def main():
     ap.add_argument("--plugin", default=os.path.join(REPO, "build", "lubricateclmplugin.so"))
     ap.add_argument("--nice", type=int, default=10)
     ap.add_argument("--dry-run", action="store_true")
+    ap.add_argument("--no-run", action="store_true",
+                    help="only summarise the points finished so far into the CSV")
     args = ap.parse_args()
 
     study = STUDIES[args.study]
@@ -267,7 +271,8 @@ def main():
     t0 = time.time()
     revision = subprocess.run(["git", "-C", REPO, "describe", "--always", "--dirty"],
                               capture_output=True, text=True).stdout.strip() or "unknown"
-    failed = run_all(pts, runs, args.jobs, args.lmp, args.plugin, args.nice)
+    failed = [] if args.no_run else run_all(pts, runs, args.jobs, args.lmp, args.plugin,
+                                            args.nice)
     rows = collect(pts, runs)
     if rows:
         with open(out_csv, "w", newline="") as f:

@@ -1,0 +1,280 @@
+#!/usr/bin/python3
+# lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
+# GPL-2.0, like LAMMPS.
+"""Figures of the flow-curve study (the seed's figures, reduced size), from the CSV of
+run_study.py, with constitutive-model lines from lubeclm-model when it is built.
+
+    make_figures.py [--csv results_reduced.csv] [--runs runs_reduced] [--tool ../../build/lubeclm-model]
+
+Writes here:
+  flow_curves.png           eta_r vs gdot/gdot_0 (a) and vs St (b, c), model lines
+  viscosity_vs_phi.png      eta_r and its fluid and contact parts vs phi, both limits
+  contact_normal_tangential.png   contact normal and tangential viscosities vs phi
+  microstructure_vs_rate.png      Z, |A_12|, D_x, xi vs gdot/gdot_0 (regime a)
+  microstructure_vs_phi.png       the same vs phi at gdot/gdot_0 = 0.01 and 1
+  strain_dependence.png     eta_r vs strain at phi = 0.55, both limits, h_max 0.05 and 0.5
+                            (needs the run folders)
+  ../constraint2d/stress_vs_time.png   the 2D-constraint run (needs its run folder)
+"""
+
+import argparse
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(REPO, "examples", "model"))
+import plot_model  # noqa: E402
+
+MODEL_PARAMS = os.path.join(REPO, "examples", "model", "ness_sun_2016.params")
+ST0 = {"a": 0.05, "b": 1.0, "c": 300.0}     # St(gdot_0) of each set (potentials file)
+TITLE = {"a": "(a) viscous: St = 0.05, F$_{CL}$ varied", "b": "(b) St($\\dot\\gamma_0$) = 1",
+         "c": "(c) St($\\dot\\gamma_0$) = 300"}
+
+
+def read_rows(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        for k, v in r.items():
+            if k not in ("regime", "set"):
+                r[k] = float(v)
+    return rows
+
+
+def select(rows, **kw):
+    out = [r for r in rows if all(abs(r[k] - v) < 1e-9 if isinstance(v, float) else r[k] == v
+                                  for k, v in kw.items())]
+    return sorted(out, key=lambda r: (r["phi"], r["gdot_over_gdot0"]))
+
+
+def colours_of(phis):
+    return dict(zip(phis, plt.cm.viridis(np.linspace(0.0, 0.9, len(phis)))))
+
+
+def model_rows(tool, phis, st0):
+    if not tool or not os.path.exists(tool):
+        return None
+    p = plot_model.read_parameters(tool, MODEL_PARAMS)
+    eta_f = math.sqrt(p["rho"] * p["F_CL"] / (1.5 * math.pi * st0))
+    return plot_model.run_tool(tool, MODEL_PARAMS, ["flow", "--set", "eta_f=%.10g" % eta_f,
+                                                    "--phi", ",".join("%g" % q for q in phis)])
+
+
+def flow_curves(rows, tool, out):
+    fig, axes = plt.subplots(1, 3, figsize=(13.0, 4.2))
+    for ax, regime in zip(axes, "abc"):
+        pts = select(rows, regime=regime, hmax=0.05)
+        phis = sorted({r["phi"] for r in pts})
+        col = colours_of(phis)
+        st0 = ST0[regime]
+        x_of = (lambda r: r["gdot_over_gdot0"]) if regime == "a" else (lambda r: r["St"])
+        model = model_rows(tool, phis, st0)
+        if model:
+            for phi in phis:
+                for x, y, stable in plot_model.branches(model, phi):
+                    xx = x if regime == "a" else st0 * x
+                    ax.plot(xx, y, color=col[phi], ls="-" if stable else "--", lw=1.0, alpha=0.7)
+        for phi in phis:
+            sel = [r for r in pts if r["phi"] == phi]
+            ax.errorbar([x_of(r) for r in sel], [r["eta_r"] for r in sel],
+                        yerr=[r["eta_r_se"] for r in sel], fmt="o-", color=col[phi], mec="k",
+                        ms=5, capsize=2, label=r"$\phi = %.2f$" % phi)
+        if regime == "a":
+            ax.set_xlabel(r"$\dot\gamma/\dot\gamma_0$")
+        else:
+            ax.axvline(st0, color="k", ls=":", lw=1)
+            ax.set_xlabel(r"St $= \rho d^2\dot\gamma/\eta_f$  (dotted: $\dot\gamma_0$)")
+        ax.set(xscale="log", yscale="log", title=TITLE[regime])
+        ax.legend(fontsize=8, loc="upper left")
+    axes[0].set_ylabel(r"$\eta_r = \sigma_{xy}/\eta_f\dot\gamma$")
+    fig.suptitle("DEM (points, block-averaging errors) and constitutive model (lines, "
+                 "placeholder constants; dashed: unstable branch)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+LIMITS = [(0.01, "s", "frictionless, $\\dot\\gamma/\\dot\\gamma_0 = 0.01$"),
+          (1.0, "o", "frictional, $\\dot\\gamma/\\dot\\gamma_0 = 1$")]
+
+
+def versus_phi(ax, rows, key, colour, label, absval=False, marker_override=None):
+    for rate, marker, name in LIMITS:
+        sel = select(rows, regime="a", hmax=0.05, gdot_over_gdot0=rate)
+        y = np.array([r[key] for r in sel])
+        ax.errorbar([r["phi"] for r in sel], np.abs(y) if absval else y,
+                    yerr=[r[key + "_se"] for r in sel], fmt=(marker_override or marker) + "-",
+                    color=colour, mfc=colour if rate == 1.0 else "white", capsize=2,
+                    label=f"{label}, {name}")
+
+
+def viscosity_vs_phi(rows, out):
+    fig, ax = plt.subplots(figsize=(6.0, 4.5))
+    for key, colour, label in [("eta_r", "k", "total"), ("eta_contact", "C3", "contact"),
+                               ("eta_fluid", "C0", "fluid")]:
+        versus_phi(ax, rows, key, colour, label)
+    ax.set(yscale="log", xlabel=r"$\phi$", ylabel=r"viscosity / $\eta_f$",
+           title="Viscosity contributions (regime a); open: frictionless")
+    ax.set_ylim(bottom=0.5)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def normal_tangential(rows, out):
+    fig, ax = plt.subplots(figsize=(6.0, 4.5))
+    for key, colour, label in [("eta_cn", "C3", "contact normal"),
+                               ("eta_ct", "C2", "contact tangential")]:
+        versus_phi(ax, rows, key, colour, label)
+    ax.set(yscale="log", xlabel=r"$\phi$", ylabel=r"contact viscosity / $\eta_f$",
+           title="Normal and tangential contact stress (regime a)")
+    ax.set_ylim(bottom=1e-2)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+MICRO = [("Z", r"$Z$"), ("A12", r"$|A_{12}|$"), ("D_x", r"$D_x$ ($d^2$ per strain)"),
+         ("xi", r"$\xi$ ($d$)")]
+
+
+def micro_panel(ax, rows, key, x_key, groups):
+    for g, colour, style in groups:
+        sel = [r for r in rows if g(r)]
+        sel.sort(key=lambda r: r[x_key])
+        x = [r[x_key] for r in sel]
+        if key in ("Z", "A12"):
+            for sub, marker, name in [("_fl", "s", "frictionless"), ("_fr", "o", "frictional")]:
+                y = np.array([r[key + sub] for r in sel])
+                keep = np.array([r["Z" + sub] for r in sel]) > 0.05 if key == "A12" else \
+                    np.ones(len(sel), bool)
+                ax.errorbar(np.array(x)[keep], np.abs(y)[keep],
+                            yerr=np.array([r[key + sub + "_se"] for r in sel])[keep],
+                            fmt=marker + style, color=colour, capsize=2, ms=4,
+                            label=f"{g.__doc__}, {name}")
+        else:
+            ax.errorbar(x, [r[key] for r in sel], yerr=[r[key + "_se"] for r in sel],
+                        fmt="o" + style, color=colour, capsize=2, ms=4, label=g.__doc__)
+
+
+def labelled(text, fn):
+    fn.__doc__ = text
+    return fn
+
+
+def microstructure(rows, out_rate, out_phi):
+    pts = select(rows, regime="a", hmax=0.05)
+    phis = sorted({r["phi"] for r in pts if r["gdot_over_gdot0"] == 0.03})
+    col = colours_of(phis)
+    groups = [(labelled(r"$\phi=%.2f$" % phi, lambda r, phi=phi: r["phi"] == phi), col[phi], "-")
+              for phi in phis]
+    fig, axes = plt.subplots(1, 4, figsize=(15.0, 3.8))
+    for ax, (key, label) in zip(axes, MICRO):
+        micro_panel(ax, pts, key, "gdot_over_gdot0", groups)
+        ax.set(xscale="log", xlabel=r"$\dot\gamma/\dot\gamma_0$", ylabel=label)
+    axes[0].legend(fontsize=6)
+    fig.suptitle("Microstructure across the frictional transition (regime a; squares: "
+                 "frictionless contacts, circles: frictional)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out_rate, dpi=110)
+    plt.close(fig)
+
+    groups = [(labelled("rate 0.01", lambda r: r["gdot_over_gdot0"] == 0.01), "C0", "--"),
+              (labelled("rate 1", lambda r: r["gdot_over_gdot0"] == 1.0), "C3", "-")]
+    sel = [r for r in pts if r["gdot_over_gdot0"] in (0.01, 1.0)]
+    fig, axes = plt.subplots(1, 4, figsize=(15.0, 3.8))
+    for ax, (key, label) in zip(axes, MICRO):
+        micro_panel(ax, sel, key, "phi", groups)
+        ax.set(xlabel=r"$\phi$", ylabel=label)
+    axes[0].legend(fontsize=6)
+    fig.suptitle("Microstructure vs volume fraction in the frictionless (0.01) and frictional "
+                 "(1) limits (regime a)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out_phi, dpi=110)
+    plt.close(fig)
+
+
+def series(path):
+    return np.atleast_2d(np.loadtxt(path, comments="#"))
+
+
+def strain_dependence(runs, out):
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    found = False
+    for rate, colour in [(0.01, "C0"), (1.0, "C3")]:
+        for hmax, style in [(0.05, "-"), (0.5, "--")]:
+            name = f"a_phi0.55_rate{rate:g}" + (f"_hmax{hmax:g}" if hmax != 0.05 else "") + "_seed1"
+            path = os.path.join(runs, name, "shear_point.dat")
+            if not os.path.exists(path):
+                continue
+            found = True
+            d = series(path)
+            ax.plot(d[:, 1], d[:, 2], style, color=colour, lw=1,
+                    label=r"$\dot\gamma/\dot\gamma_0 = %g$, $h_{max} = %g\,d_{ij}$" % (rate, hmax))
+    if not found:
+        plt.close(fig)
+        return False
+    ax.set(yscale="log", xlabel=r"strain $\dot\gamma t$", ylabel=r"$\eta_r$",
+           title=r"Start-up from a fresh packing, $\phi = 0.55$")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return True
+
+
+def constraint2d(runs, out):
+    path = os.path.join(runs, "constraint2d", "shear_constraint2d.dat")
+    if not os.path.exists(path):
+        return False
+    d = series(path)
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    for col, colour, label in [(2, "k", "total"), (4, "C3", "contact"), (3, "C0", "fluid")]:
+        ax.plot(d[:, 1], d[:, col], color=colour, lw=1, label=label)
+    ax.axvspan(1.0, 2.0, color="0.85", label="z velocity and force zeroed")
+    ax.set(xlabel=r"strain $\dot\gamma t$", ylabel=r"viscosity / $\eta_f$",
+           title=r"2D constraint, $\phi = 0.55$, $\dot\gamma/\dot\gamma_0 = 0.01$")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return True
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--csv", default=os.path.join(HERE, "results_reduced.csv"))
+    ap.add_argument("--runs", default=os.path.join(HERE, "runs_reduced"))
+    ap.add_argument("--tool", default=os.path.join(REPO, "build", "lubeclm-model"))
+    args = ap.parse_args()
+    rows = read_rows(args.csv)
+    written = []
+    for name, fn in [("flow_curves.png", lambda o: flow_curves(rows, args.tool, o)),
+                     ("viscosity_vs_phi.png", lambda o: viscosity_vs_phi(rows, o)),
+                     ("contact_normal_tangential.png", lambda o: normal_tangential(rows, o))]:
+        fn(os.path.join(HERE, name))
+        written.append(name)
+    microstructure(rows, os.path.join(HERE, "microstructure_vs_rate.png"),
+                   os.path.join(HERE, "microstructure_vs_phi.png"))
+    written += ["microstructure_vs_rate.png", "microstructure_vs_phi.png"]
+    if strain_dependence(args.runs, os.path.join(HERE, "strain_dependence.png")):
+        written.append("strain_dependence.png")
+    if constraint2d(args.runs, os.path.join(HERE, "..", "constraint2d", "stress_vs_time.png")):
+        written.append("../constraint2d/stress_vs_time.png")
+    print("wrote " + " ".join(written))
+
+
+if __name__ == "__main__":
+    main()
