@@ -88,6 +88,10 @@ def flow_curves(rows, tool, out):
             ax.errorbar([x_of(r) for r in sel], [r["eta_r"] for r in sel],
                         yerr=[r["eta_r_se"] for r in sel], fmt="o-", color=col[phi], mec="k",
                         ms=5, capsize=2, label=r"$\phi = %.2f$" % phi)
+        xs = [x_of(r) for r in pts] or [1.0]
+        ys = [r["eta_r"] for r in pts] or [1.0]
+        ax.set_xlim(min(xs) / 10, max(xs) * 10)
+        ax.set_ylim(min(ys) / 5, max(ys) * 10)
         if regime == "a":
             ax.set_xlabel(r"$\dot\gamma/\dot\gamma_0$")
         else:

@@ -250,7 +250,10 @@ def main():
     ap.add_argument("--lmp", default=os.path.join(REPO, "build", "lmp"))
     ap.add_argument("--plugin", default=os.path.join(REPO, "build", "lubricateclmplugin.so"))
     ap.add_argument("--nice", type=int, default=10)
-    ap.add_argument("--dry-run", action="store_true")
+    ap.add_argument("--dry-run", action="store_true",
+                    help="list the points and their cost at --speed, run nothing")
+    ap.add_argument("--speed", type=float, default=3.0,
+                    help="Matom-step/s of one core, for --dry-run's core-hours (default 3)")
     ap.add_argument("--no-run", action="store_true",
                     help="only summarise the points finished so far into the CSV")
     args = ap.parse_args()
@@ -260,9 +263,14 @@ def main():
     runs = os.path.abspath(args.runs or os.path.join(HERE, f"runs_{args.study}"))
     out_csv = args.csv or os.path.join(HERE, f"results_{args.study}.csv")
     if args.dry_run:
+        hours = lambda n: n / (args.speed * 1e6) / 3600    # noqa: E731
         for p in pts:
-            print(f"{p['name']:40s} {p['steps']:9d} steps  {p['N'] * p['steps']:.3g} atom-steps")
-        print(f"{len(pts)} points, {sum(p['N'] * p['steps'] for p in pts):.3g} atom-steps")
+            cost = p["N"] * p["steps"]
+            print(f"{p['name']:40s} {p['steps']:9d} steps  {cost:.3g} atom-steps  "
+                  f"{hours(cost):.3g} core-h ({hours(cost) / p.get('strain', 3.0):.3g} per strain)")
+        total = sum(p["N"] * p["steps"] for p in pts)
+        print(f"{len(pts)} points, {total:.3g} atom-steps, {hours(total):.4g} core-hours at "
+              f"{args.speed} Matom-step/s")
         return
     for f in (args.lmp, args.plugin):
         if not os.path.exists(f):
