@@ -126,13 +126,9 @@ def viscosity_vs_phi(rows, out):
     for key, colour, label in [("eta_r", "k", "total"), ("eta_contact", "C3", "contact"),
                                ("eta_fluid", "C0", "fluid")]:
         versus_phi(ax, rows, key, colour, label)
-    ax.set(yscale="log", xlabel=r"$\phi$", ylabel=r"viscosity / $\eta_f$",
-           title="Viscosity contributions (regime a); open: frictionless")
     ax.set_ylim(bottom=0.5)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    finish(fig, ax, out, 7, yscale="log", xlabel=r"$\phi$", ylabel=r"viscosity / $\eta_f$",
+           title="Viscosity contributions (regime a); open: frictionless")
 
 
 def normal_tangential(rows, out):
@@ -140,13 +136,10 @@ def normal_tangential(rows, out):
     for key, colour, label in [("eta_cn", "C3", "contact normal"),
                                ("eta_ct", "C2", "contact tangential")]:
         versus_phi(ax, rows, key, colour, label)
-    ax.set(yscale="log", xlabel=r"$\phi$", ylabel=r"contact viscosity / $\eta_f$",
-           title="Normal and tangential contact stress (regime a)")
     ax.set_ylim(bottom=1e-2)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    finish(fig, ax, out, 7, yscale="log", xlabel=r"$\phi$",
+           ylabel=r"contact viscosity / $\eta_f$",
+           title="Normal and tangential contact stress (regime a)")
 
 
 MICRO = [("Z", r"$Z$"), ("A12", r"$|A_{12}|$"), ("D_x", r"$D_x$ ($d^2$ per strain)"),
@@ -177,35 +170,41 @@ def labelled(text, fn):
     return fn
 
 
+def micro_figure(rows, groups, x_key, xlabel, title, out):
+    """Z, |A_12|, D_x and xi against x_key, one line per group."""
+    fig, axes = plt.subplots(1, 4, figsize=(15.0, 3.8))
+    for ax, (key, label) in zip(axes, MICRO):
+        micro_panel(ax, rows, key, x_key, groups)
+        ax.set(xscale="log" if x_key == "gdot_over_gdot0" else "linear", xlabel=xlabel,
+               ylabel=label)
+    axes[0].legend(fontsize=6)
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
 def microstructure(rows, out_rate, out_phi):
     pts = select(rows, regime="a", hmax=0.05)
     phis = sorted({r["phi"] for r in pts if r["gdot_over_gdot0"] == 0.03})
     col = colours_of(phis)
     groups = [(labelled(r"$\phi=%.2f$" % phi, lambda r, phi=phi: r["phi"] == phi), col[phi], "-")
               for phi in phis]
-    fig, axes = plt.subplots(1, 4, figsize=(15.0, 3.8))
-    for ax, (key, label) in zip(axes, MICRO):
-        micro_panel(ax, pts, key, "gdot_over_gdot0", groups)
-        ax.set(xscale="log", xlabel=r"$\dot\gamma/\dot\gamma_0$", ylabel=label)
-    axes[0].legend(fontsize=6)
-    fig.suptitle("Microstructure across the frictional transition (regime a; squares: "
-                 "frictionless contacts, circles: frictional)", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(out_rate, dpi=110)
-    plt.close(fig)
-
+    micro_figure(pts, groups, "gdot_over_gdot0", r"$\dot\gamma/\dot\gamma_0$",
+                 "Microstructure across the frictional transition (regime a; squares: "
+                 "frictionless contacts, circles: frictional)", out_rate)
     groups = [(labelled("rate 0.01", lambda r: r["gdot_over_gdot0"] == 0.01), "C0", "--"),
               (labelled("rate 1", lambda r: r["gdot_over_gdot0"] == 1.0), "C3", "-")]
-    sel = [r for r in pts if r["gdot_over_gdot0"] in (0.01, 1.0)]
-    fig, axes = plt.subplots(1, 4, figsize=(15.0, 3.8))
-    for ax, (key, label) in zip(axes, MICRO):
-        micro_panel(ax, sel, key, "phi", groups)
-        ax.set(xlabel=r"$\phi$", ylabel=label)
-    axes[0].legend(fontsize=6)
-    fig.suptitle("Microstructure vs volume fraction in the frictionless (0.01) and frictional "
-                 "(1) limits (regime a)", fontsize=9)
+    micro_figure([r for r in pts if r["gdot_over_gdot0"] in (0.01, 1.0)], groups, "phi",
+                 r"$\phi$", "Microstructure vs volume fraction in the frictionless (0.01) and "
+                 "frictional (1) limits (regime a)", out_phi)
+
+
+def finish(fig, ax, out, legend_size=8, **settings):
+    ax.set(**settings)
+    ax.legend(fontsize=legend_size)
     fig.tight_layout()
-    fig.savefig(out_phi, dpi=110)
+    fig.savefig(out, dpi=110)
     plt.close(fig)
 
 
@@ -229,12 +228,8 @@ def strain_dependence(runs, out):
     if not found:
         plt.close(fig)
         return False
-    ax.set(yscale="log", xlabel=r"strain $\dot\gamma t$", ylabel=r"$\eta_r$",
+    finish(fig, ax, out, yscale="log", xlabel=r"strain $\dot\gamma t$", ylabel=r"$\eta_r$",
            title=r"Start-up from a fresh packing, $\phi = 0.55$")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
     return True
 
 
@@ -247,12 +242,8 @@ def constraint2d(runs, out):
     for col, colour, label in [(2, "k", "total"), (4, "C3", "contact"), (3, "C0", "fluid")]:
         ax.plot(d[:, 1], d[:, col], color=colour, lw=1, label=label)
     ax.axvspan(1.0, 2.0, color="0.85", label="z velocity and force zeroed")
-    ax.set(xlabel=r"strain $\dot\gamma t$", ylabel=r"viscosity / $\eta_f$",
+    finish(fig, ax, out, xlabel=r"strain $\dot\gamma t$", ylabel=r"viscosity / $\eta_f$",
            title=r"2D constraint, $\phi = 0.55$, $\dot\gamma/\dot\gamma_0 = 0.01$")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
     return True
 
 
