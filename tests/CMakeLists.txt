@@ -97,3 +97,6 @@ add_test(NAME analysis_force_pdf
 add_test(NAME analysis_fit_scripts
          COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fit_scripts.py
                  ${PROJECT_SOURCE_DIR}/examples/analysis)
+add_test(NAME analysis_flowcurve_scripts
+         COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_flowcurve_scripts.py
+                 ${PROJECT_SOURCE_DIR}/examples/flowcurve)

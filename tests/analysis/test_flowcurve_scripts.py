@@ -1,0 +1,103 @@
+#!/usr/bin/python3
+# The flow-curve study's scripts (examples/flowcurve): block averages of known
+# series, a summary that recovers the parameters of synthetic output files, and a
+# sweep that skips finished points and restarts partial ones (with a stand-in lmp).
+#   usage: test_flowcurve_scripts.py <examples/flowcurve folder>
+
+import json
+import os
+import sys
+import tempfile
+
+import numpy as np
+
+sys.path.insert(0, sys.argv[1])
+import run_study  # noqa: E402
+import summarize  # noqa: E402
+
+
+def test_block_average():
+    # 10 blocks of 7 samples whose means are 1..10: mean 5.5, error std(1..10)/sqrt(10)
+    values = np.repeat(np.arange(1.0, 11.0), 7) + np.tile(np.linspace(-0.3, 0.3, 7), 10)
+    mean, err = summarize.block_average(values, 10)
+    assert abs(mean - 5.5) < 1e-12, mean
+    assert abs(err - np.sqrt(sum((m - 5.5) ** 2 for m in range(1, 11)) / 9 / 10)) < 1e-12, err
+    # samples that do not fill the last block are left out, not averaged in
+    mean, _ = summarize.block_average(np.append(values, [1e6, 1e6]), 10)
+    assert abs(mean - 5.5) < 1e-12, mean
+
+
+def write_run(folder, eta_r, slope, xi):
+    """Files of in.measure for a run of strain 3 (step = strain * 1000)."""
+    strain = np.arange(1, 301) * 0.01
+    ncol = len(summarize.SERIES)
+    with open(os.path.join(folder, "shear_point.dat"), "w") as f:
+        f.write("# Time-averaged data\n# step strain ...\n")
+        for k, s in enumerate(strain):
+            cols = [eta_r + (0.5 if k % 2 else -0.5) if s < 1.0 else eta_r] + [0.1] * (ncol - 1)
+            if s < 1.0:
+                cols[0] += 100.0    # start-up transient, outside the window
+            f.write(f"{int(round(s * 1000))} {s} " + " ".join(map(str, cols)) + "\n")
+    with open(os.path.join(folder, "msd_point.dat"), "w") as f:
+        for s in strain:
+            f.write(f"{int(round(s * 1000))} {slope * s + 0.2} 0 0 {s}\n")
+    r = (np.arange(30) + 0.5) * 0.1
+    with open(os.path.join(folder, "vcorr_point.dat"), "w") as f:
+        for step in (500, 1000, 1500, 2000, 2500, 3000):
+            f.write(f"{step} 30\n")
+            # the first windows (ending before strain 1.5) carry another decay: left out
+            length = xi if step >= 1500 else 5.0 * xi
+            for b in range(30):
+                f.write(f"{b + 1} {r[b]} {0.4 * np.exp(-r[b] / length)} 100\n")
+
+
+def test_summarize(folder):
+    write_run(folder, eta_r=42.0, slope=0.37, xi=1.3)
+    s = summarize.summarize(folder, "point", discard=1.0)
+    assert abs(s["eta_r"][0] - 42.0) < 1e-9 and s["eta_r"][1] < 1e-9, s["eta_r"]
+    assert abs(s["D_x"][0] - 0.37) < 1e-9, s["D_x"]
+    assert abs(s["xi"][0] - 1.3) < 1e-9, s["xi"]
+
+
+def test_resume(folder):
+    # a stand-in for lmp: writes a finished log, and counts its invocations
+    fake = os.path.join(folder, "fake_lmp")
+    calls = os.path.join(folder, "calls")
+    with open(fake, "w") as f:
+        f.write(f"#!/bin/sh\necho run >> {calls}\necho 'Total wall time: 0:00:01' > log.lammps\n")
+    os.chmod(fake, 0o755)
+    study = dict(N=10, strain=3.0, discard=1.0, seeds=[1, 2], phis={"a": [0.5], "b": [], "c": []},
+                 limit_phis=[], hmax=[])
+    pts = run_study.points_of(study, ["a"], run_study.read_sets(run_study.PARAMS))
+    assert len(pts) == 10, len(pts)    # 5 rates x 2 seeds
+    runs = os.path.join(folder, "runs")
+    # an interrupted study: one point finished, one partial (folder without done.json)
+    os.makedirs(os.path.join(runs, pts[0]["name"]))
+    with open(os.path.join(runs, pts[0]["name"], "done.json"), "w") as f:
+        json.dump({"wall_seconds": 1.0}, f)
+    os.makedirs(os.path.join(runs, pts[1]["name"]))
+    with open(os.path.join(runs, pts[1]["name"], "stale"), "w") as f:
+        f.write("left by the interrupted run")
+    failed = run_study.run_all(pts, runs, 2, fake, "plugin.so", 0)
+    assert failed == [], failed
+    with open(calls) as f:
+        assert len(f.readlines()) == 9    # all but the finished point, the partial one again
+    assert not os.path.exists(os.path.join(runs, pts[1]["name"], "stale"))
+    assert all(os.path.exists(os.path.join(runs, p["name"], "done.json")) for p in pts)
+    # the regime (a) points vary F_CL at St = 0.05: gdot/gdot_0 = 1.5 pi eta_f gdot / F_CL
+    for p in pts:
+        assert p["var"]["gdot"] == "0.05"
+        assert abs(1.5 * np.pi * 0.05 / float(p["var"]["fcl"]) - p["rate"]) < 1e-12
+
+
+def main():
+    test_block_average()
+    with tempfile.TemporaryDirectory() as d:
+        test_summarize(d)
+    with tempfile.TemporaryDirectory() as d:
+        test_resume(d)
+    print("flow-curve scripts: block averages, summary and resume OK")
+
+
+if __name__ == "__main__":
+    main()
