@@ -12,9 +12,10 @@ of <x^2> against strain over the same window (../analysis/msd_fit.py), xi the fi
 of c(r) = k exp(-r/xi) to the windows of c(r) that start after --discard
 (../analysis/vcorr_fit.py); their errors are those of the fits.
 
-    summarize.py RUNDIR [--tag point] [--discard 1.0] [--blocks 10]
+    summarize.py RUNDIR [--tag point] [--discard 1.0] [--blocks 10] [--csv FILE]
 
-prints one "name = mean +- error" line per quantity. Import summarize() for a dict.
+prints one "name = mean +- error" line per quantity (and with --csv writes them as
+one CSV row, columns name and name_se). Import summarize() for a dict.
 """
 
 import argparse
@@ -103,9 +104,16 @@ def main():
     parser.add_argument("--discard", type=float, default=1.0,
                         help="strain before the steady state (default 1)")
     parser.add_argument("--blocks", type=int, default=10)
+    parser.add_argument("--csv", help="also write the averages to this CSV file")
     args = parser.parse_args()
-    for name, (mean, err) in summarize(args.rundir, args.tag, args.discard, args.blocks).items():
+    result = summarize(args.rundir, args.tag, args.discard, args.blocks)
+    for name, (mean, err) in result.items():
         print(f"{name:12s} = {mean:.6g} +- {err:.2g}")
+    if args.csv:
+        with open(args.csv, "w") as f:
+            f.write(",".join(["discard"] + [f"{n},{n}_se" for n in result]) + "\n")
+            f.write(",".join([f"{args.discard:g}"] +
+                             [f"{m:.6g},{e:.3g}" for m, e in result.values()]) + "\n")
 
 
 if __name__ == "__main__":
