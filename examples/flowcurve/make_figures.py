@@ -234,16 +234,26 @@ def strain_dependence(runs, out):
 
 
 def constraint2d(runs, out):
-    path = os.path.join(runs, "constraint2d", "shear_constraint2d.dat")
-    if not os.path.exists(path):
+    found = [(name, title) for name, title in
+             [("constraint2d", r"friction above $F_{CL}$ ($\mu = 1$)"),
+              ("constraint2d_mu0", r"frictionless contacts ($\mu = 0$)")]
+             if os.path.exists(os.path.join(runs, name, f"shear_{name}.dat"))]
+    if not found:
         return False
-    d = series(path)
-    fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    for col, colour, label in [(2, "k", "total"), (4, "C3", "contact"), (3, "C0", "fluid")]:
-        ax.plot(d[:, 1], d[:, col], color=colour, lw=1, label=label)
-    ax.axvspan(1.0, 2.0, color="0.85", label="z velocity and force zeroed")
-    finish(fig, ax, out, xlabel=r"strain $\dot\gamma t$", ylabel=r"viscosity / $\eta_f$",
-           title=r"2D constraint, $\phi = 0.55$, $\dot\gamma/\dot\gamma_0 = 0.01$")
+    fig, axes = plt.subplots(1, len(found), figsize=(6.5 * len(found), 4.5), squeeze=False)
+    for ax, (name, title) in zip(axes[0], found):
+        d = series(os.path.join(runs, name, f"shear_{name}.dat"))
+        for col, colour, label in [(2, "k", "total"), (4, "C3", "contact"), (3, "C0", "fluid")]:
+            ax.plot(d[:, 1], d[:, col], color=colour, lw=1, label=label)
+        ax.axvspan(1.0, 2.0, color="0.85", label="z velocity and force zeroed")
+        ax.set_yscale("symlog", linthresh=10.0)    # the baseline ~20 and the peak ~1e4 both show
+        ax.set(xlabel=r"strain $\dot\gamma t$", ylabel=r"viscosity / $\eta_f$",
+               title=r"2D constraint, $\phi = 0.55$, $\dot\gamma/\dot\gamma_0 = 0.01$: " + title)
+        ax.title.set_fontsize(9)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
     return True
 
 

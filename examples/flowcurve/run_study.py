@@ -109,9 +109,12 @@ def points_of(study, only, sets):
                     for phi in study["phis"][regime] for rate in REGIMES[regime]["rates"]
                     for seed in study["seeds"]]
     if "constraint2d" in only:
-        pts.append(dict(name="constraint2d", kind="constraint2d", N=study["N"], seed=1,
-                        steps=round(3.0 / (GDOT_A * 1e-4)), input="constraint2d/in.constraint2d",
-                        var=dict(N=study["N"])))
+        # with the set's friction, and the frictionless control (mu = 0)
+        for name, mu in (("constraint2d", 1.0), ("constraint2d_mu0", 0.0)):
+            pts.append(dict(name=name, kind="constraint2d", N=study["N"], seed=1,
+                            steps=round(3.0 / (GDOT_A * 1e-4)),
+                            input="constraint2d/in.constraint2d",
+                            var=dict(N=study["N"], mu=mu, tag=name)))
     if "a" in only:
         rates = REGIMES["a"]["rates"]
         limits = [rates[0], rates[-1]]
@@ -238,6 +241,25 @@ def collect(pts, runs):
     return rows
 
 
+def span(pts, runs):
+    """The study's wall time over all invocations: first start to last finish of its
+    points, and the core time they took."""
+    starts, ends, core = [], [], 0.0
+    for p in pts:
+        done = os.path.join(runs, p["name"], "done.json")
+        if os.path.exists(done):
+            with open(done) as f:
+                wall = json.load(f)["wall_seconds"]
+            ends.append(os.path.getmtime(done))
+            starts.append(ends[-1] - wall)
+            core += wall
+    if not ends:
+        return "no point finished"
+    stamp = lambda t: time.strftime("%H:%M:%S UTC", time.gmtime(t))    # noqa: E731
+    return (f"study span: {stamp(min(starts))} to {stamp(max(ends))} = "
+            f"{hms(max(ends) - min(starts))} wall, {core / 3600:.3g} core-hours in the points")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -293,6 +315,7 @@ def main():
                     f"git revision: {revision}\nlmp: {args.lmp}\n"
                     f"points: {len(pts)} ({len(rows)} CSV rows), failed: {len(failed)}\n"
                     f"wall time of this invocation: {hms(time.time() - t0)}\n"
+                    f"{span(pts, runs)}\n"
                     f"finished: {time.strftime('%Y-%m-%d %H:%M:%S UTC', time.gmtime())}\n")
         print(f"wrote {out_csv} ({len(rows)} rows) after {hms(time.time() - t0)}")
     if failed:
