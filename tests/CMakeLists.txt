@@ -83,9 +83,9 @@ set(example_vars -var exdir ${LUBECLM_EXAMPLES}
 lubeclm_example_test(flowcurve.viscous flowcurve ${LUBECLM_EXAMPLES}/flowcurve/in.flowcurve NONE
   ${example_vars} -var set viscous -var fcl 2.356194490 -var strain 0.005 -var nout 100)
 lubeclm_example_test(flowcurve.onset_st1 flowcurve ${LUBECLM_EXAMPLES}/flowcurve/in.flowcurve NONE
-  ${example_vars} -var set onset_st1 -var gdot 0.3 -var strain 0.03 -var nout 100)
+  ${example_vars} -var set onset_st1 -var gdot 3 -var strain 0.3 -var nout 100)
 lubeclm_example_test(flowcurve.onset_st300 flowcurve ${LUBECLM_EXAMPLES}/flowcurve/in.flowcurve
-  NONE ${example_vars} -var set onset_st300 -var gdot 90 -var dt 1e-6 -var strain 0.045
+  NONE ${example_vars} -var set onset_st300 -var gdot 300 -var dt 3e-7 -var strain 0.036
   -var nout 50)
 lubeclm_example_test(constraint2d constraint2d ${LUBECLM_EXAMPLES}/constraint2d/in.constraint2d
   NONE ${example_vars} -var t1 0.002 -var t2 0.004 -var strain 0.006 -var nout 100)

@@ -76,13 +76,13 @@ TEST(ParameterFile, FoundThroughLammpsPotentials)
   ASSERT_EQ(setenv("LAMMPS_POTENTIALS", (source_dir + "/potentials").c_str(), 1), 0);
   const ShearedState file = sheared("pair_coeff * * ness_sun_2016.clm onset_st1");
   unsetenv("LAMMPS_POTENTIALS");
-  expect_identical(file, sheared("pair_coeff * * 1.0e6 2.857142857e5 1.0 4.712388980"));
+  expect_identical(file, sheared("pair_coeff * * 1.0e6 2.857142857e5 1.0 47.12388980"));
 }
 
 TEST(ParameterFile, StiffSetEqualsNumericForm)
 {
-  expect_identical(sheared("pair_coeff 1*2 1*2 " + param_file + " onset_st300", "1e-6"),
-                   sheared("pair_coeff * * 1.0e10 2.857142857e9 1.0 1413.716694", "1e-6"));
+  expect_identical(sheared("pair_coeff 1*2 1*2 " + param_file + " onset_st300", "3e-7"),
+                   sheared("pair_coeff * * 1.0e11 2.857142857e10 1.0 471238.8980", "3e-7"));
 }
 
 namespace {

@@ -35,9 +35,10 @@ sys.path.insert(0, os.path.join(REPO, "examples", "model"))
 import plot_model  # noqa: E402
 
 MODEL_PARAMS = os.path.join(REPO, "examples", "model", "ness_sun_2016.params")
-ST0 = {"a": 0.05, "b": 1.0, "c": 300.0}     # St(gdot_0) of each set (potentials file)
-TITLE = {"a": "(a) viscous: St = 0.05, F$_{CL}$ varied", "b": "(b) St($\\dot\\gamma_0$) = 1",
-         "c": "(c) St($\\dot\\gamma_0$) = 300"}
+ST0 = {"a": 0.05, "b": 10.0, "c": 1e5}     # St(gdot_0) of each set (potentials file)
+TITLE = {"a": "(a) viscous: St = 0.05, F$_{CL}$ varied",
+         "b": "(b) onset near St = 1: St($\\dot\\gamma_0$) = 10",
+         "c": "(c) onset near St = 300: St($\\dot\\gamma_0$) = 10$^5$"}
 
 
 def read_rows(path):
