@@ -82,7 +82,7 @@ TEST(ParameterFile, FoundThroughLammpsPotentials)
 TEST(ParameterFile, StiffSetEqualsNumericForm)
 {
   expect_identical(sheared("pair_coeff 1*2 1*2 " + param_file + " onset_st300", "3e-7"),
-                   sheared("pair_coeff * * 1.0e11 2.857142857e10 1.0 471238.8980", "3e-7"));
+                   sheared("pair_coeff * * 1.0e11 2.857142857e10 1.0 47123889.80", "3e-7"));
 }
 
 namespace {

@@ -35,10 +35,10 @@ sys.path.insert(0, os.path.join(REPO, "examples", "model"))
 import plot_model  # noqa: E402
 
 MODEL_PARAMS = os.path.join(REPO, "examples", "model", "ness_sun_2016.params")
-ST0 = {"a": 0.05, "b": 10.0, "c": 1e5}     # St(gdot_0) of each set (potentials file)
+ST0 = {"a": 0.05, "b": 10.0, "c": 1e7}     # St(gdot_0) of each set (potentials file)
 TITLE = {"a": "(a) viscous: St = 0.05, F$_{CL}$ varied",
          "b": "(b) onset near St = 1: St($\\dot\\gamma_0$) = 10",
-         "c": "(c) onset near St = 300: St($\\dot\\gamma_0$) = 10$^5$"}
+         "c": "(c) onset near St = 300: St($\\dot\\gamma_0$) = 10$^7$"}
 
 
 def read_rows(path):
@@ -62,7 +62,7 @@ def colours_of(phis):
 
 
 def model_rows(tool, phis, st0):
-    if not tool or not os.path.exists(tool):
+    if not phis or not tool or not os.path.exists(tool):
         return None
     p = plot_model.read_parameters(tool, MODEL_PARAMS)
     eta_f = math.sqrt(p["rho"] * p["F_CL"] / (1.5 * math.pi * st0))
@@ -122,11 +122,36 @@ def versus_phi(ax, rows, key, colour, label, absval=False, marker_override=None)
                     label=f"{label}, {name}")
 
 
+def divergence(rows, rate):
+    """phi_c of eta_r = A (phi_c - phi)^-2 fitted (eta_r^-1/2 linear in phi, weighted by the
+    errors) to the points of one limit that are in that state: frictionless (f < 0.1) at
+    rate 0.01, frictional and flowing (f > 0.9, phi < 0.59) at rate 1. (phi_c, A, phis)."""
+    sel = [r for r in select(rows, regime="a", hmax=0.05, gdot_over_gdot0=rate)
+           if (r["f"] < 0.1 if rate < 0.1 else (r["f"] > 0.9 and r["phi"] < 0.585))]
+    if len(sel) < 3:
+        return None
+    phi = np.array([r["phi"] for r in sel])
+    y = np.array([r["eta_r"] for r in sel]) ** -0.5
+    w = 1.0 / (0.5 * y * np.array([r["eta_r_se"] for r in sel]) / np.array([r["eta_r"] for r in sel]))
+    slope, intercept = np.polyfit(phi, y, 1, w=w)
+    return -intercept / slope, slope ** -2, phi
+
+
 def viscosity_vs_phi(rows, out):
     fig, ax = plt.subplots(figsize=(6.0, 4.5))
     for key, colour, label in [("eta_r", "k", "total"), ("eta_contact", "C3", "contact"),
                                ("eta_fluid", "C0", "fluid")]:
         versus_phi(ax, rows, key, colour, label)
+    for rate, name in [(0.01, "frictionless"), (1.0, "frictional")]:
+        fit = divergence(rows, rate)
+        if fit:
+            phi_c, amp, phis = fit
+            x = np.linspace(phis.min(), min(phi_c - 0.003, 0.595), 50)
+            ax.plot(x, amp / (phi_c - x) ** 2, ":", color="0.4", lw=1)
+            ax.annotate(r"%s: $\phi_c = %.3f$" % (name, phi_c), (x[-1], amp / (phi_c - x[-1]) ** 2),
+                        fontsize=7, color="0.3", ha="right", va="bottom")
+            print(f"{name} branch: eta_r = {amp:.3g} (phi_c - phi)^-2, phi_c = {phi_c:.4f} "
+                  f"(fitted to phi = {', '.join('%g' % q for q in phis)})")
     ax.set_ylim(bottom=0.5)
     finish(fig, ax, out, 7, yscale="log", xlabel=r"$\phi$", ylabel=r"viscosity / $\eta_f$",
            title="Viscosity contributions (regime a); open: frictionless")

@@ -45,7 +45,7 @@ GDOT_A = 0.05    # regime (a): St fixed, F_CL varied
 REGIMES = {
     "a": dict(set="viscous", dt=1e-4, rates=[0.01, 0.03, 0.1, 0.3, 1.0]),
     "b": dict(set="onset_st1", dt=1e-4, rates=[0.01, 0.03, 0.1, 0.3, 1.0]),      # St 0.1-10
-    "c": dict(set="onset_st300", dt=3e-7, rates=[3e-4, 1e-3, 3e-3, 1e-2]),       # St 30-1000
+    "c": dict(set="onset_st300", dt=3e-7, rates=[3e-6, 1e-5, 3e-5, 1e-4]),       # St 30-1000
 }
 
 STUDIES = {
