@@ -12,7 +12,8 @@ Writes here:
   contact_normal_tangential.png   contact normal and tangential viscosities vs phi
   microstructure_vs_rate.png      Z, |A_12|, D_x, xi vs gdot/gdot_0 (regime a)
   microstructure_vs_phi.png       the same vs phi at gdot/gdot_0 = 0.01 and 1
-  strain_dependence.png     eta_r vs strain at phi = 0.55, both limits, h_max 0.05 and 0.5
+  strain_dependence.png     contact part of eta_r vs strain at phi = 0.55, both limits,
+                            h_max 0.05 and 0.5
                             (needs the run folders)
   ../constraint2d/stress_vs_time.png   the 2D-constraint run (needs its run folder)
 """
@@ -249,12 +250,14 @@ def strain_dependence(runs, out):
                 continue
             found = True
             d = series(path)
-            ax.plot(d[:, 1], d[:, 2], style, color=colour, lw=1,
+            # the contact part: the total's fluid part swings through zero sample to sample
+            ax.plot(d[:, 1], d[:, 4], style, color=colour, lw=1,
                     label=r"$\dot\gamma/\dot\gamma_0 = %g$, $h_{max} = %g\,d_{ij}$" % (rate, hmax))
     if not found:
         plt.close(fig)
         return False
-    finish(fig, ax, out, yscale="log", xlabel=r"strain $\dot\gamma t$", ylabel=r"$\eta_r$",
+    finish(fig, ax, out, yscale="log", xlabel=r"strain $\dot\gamma t$",
+           ylabel=r"contact part of $\eta_r$ (samples of strain 0.01)",
            title=r"Start-up from a fresh packing, $\phi = 0.55$")
     return True
 
