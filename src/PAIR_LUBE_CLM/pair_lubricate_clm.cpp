@@ -156,8 +156,7 @@ void PairLubricateCLM::compute(int eflag, int vflag)
   reserve_packed();
   pack_atoms(0, atom->nlocal + atom->nghost);
   SerialSink sink;
-  sink.f = atom->f;
-  sink.torque = atom->torque;
+  sink.set_arrays(atom->f, atom->torque);
   sink.pair = this;
   eval(0, list->inum, sink);
   if (sink.deep_overlap) overlap_seen = true;

@@ -33,14 +33,21 @@ struct Triple {
 // forces and torques of a pair added to per-atom arrays (the atom's own, or
 // a thread's copy), and what the loop noticed
 struct ForceTorqueSink {
-  double **f, **torque;
+  Triple *f, *torque;           // rows of the (contiguous) force and torque arrays
   bool deep_overlap = false;    // a contact deeper than OVERLAP_WARN d_ij was seen
+  void set_arrays(double **force, double **tq)
+  {
+    f = reinterpret_cast<Triple *>(force[0]);
+    torque = reinterpret_cast<Triple *>(tq[0]);
+  }
   void add(int i, const double fi[3], const double ti[3])
   {
-    for (int k = 0; k < 3; k++) {
-      f[i][k] += fi[k];
-      torque[i][k] += ti[k];
-    }
+    f[i].x += fi[0];
+    f[i].y += fi[1];
+    f[i].z += fi[2];
+    torque[i].x += ti[0];
+    torque[i].y += ti[1];
+    torque[i].z += ti[2];
   }
 };
 
@@ -90,24 +97,24 @@ PairLubricateCLM::lubrication(const LubeCLM::Separation &sep, double radi, doubl
     out.ftan_i[k] = shear_i * vt[k];
     out.fi[k] = squeeze_i * n[k] + out.ftan_i[k];
   }
-  double ftan_j[3];
+  // lever arm of the tangential force (at the surface, facing the partner)
+  double ni_x_f[3], nj_x_f[3];
+  LubeCLM::cross3(n, out.ftan_i, ni_x_f);
   if (g.coeffs.shared_gap) {
+    // F_j = -F_i: n x F_j = -(n x F_i) exactly, no second cross product
     for (int k = 0; k < 3; k++) {
-      ftan_j[k] = -out.ftan_i[k];
       out.fj[k] = -out.fi[k];
+      nj_x_f[k] = -ni_x_f[k];
     }
   } else {
     const double shear_j = drag * res.shear_j, squeeze_j = drag * res.squeeze_j * vn;
+    double ftan_j[3];
     for (int k = 0; k < 3; k++) {
       ftan_j[k] = shear_j * vt[k];
       out.fj[k] = squeeze_j * n[k] + ftan_j[k];
     }
+    LubeCLM::cross3(n, ftan_j, nj_x_f);
   }
-
-  // lever arm of the tangential force (at the surface, facing the partner)
-  double ni_x_f[3], nj_x_f[3];
-  LubeCLM::cross3(n, out.ftan_i, ni_x_f);
-  LubeCLM::cross3(n, ftan_j, nj_x_f);
   const double pump_i = -spin * radi * radi * radi * res.pump_i;
   const double pump_j = spin * radj * radj * radj * res.pump_j;
   for (int k = 0; k < 3; k++) {

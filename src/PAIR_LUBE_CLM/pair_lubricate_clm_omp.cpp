@@ -107,8 +107,7 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
 #endif
 
     ThreadSink sink;
-    sink.f = thr->get_f();
-    sink.torque = thr->get_torque();
+    sink.set_arrays(thr->get_f(), thr->get_torque());
     sink.pair = this;
     sink.thr = thr;
     sink.parts = all_parts + tid * NPART_VALUES;
