@@ -46,7 +46,18 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         ErrorCase{"missing_eta", two_spheres, "pair_style lubricate/clm", "missing fluid viscosity"},
         ErrorCase{"nonnumeric_eta", two_spheres, "pair_style lubricate/clm water",
-                  "Expected floating point"},
+                  "eta_f (the first argument) must be a number, got 'water'"},
+        ErrorCase{"keyword_before_eta", two_spheres, "pair_style lubricate/clm hmin 0.001 1.0",
+                  "eta_f (the first argument) must be a number, got 'hmin' (usage: pair_style "
+                  "lubricate/clm eta_f [hmin f]"},
+        ErrorCase{"extra_argument", two_spheres, "pair_style lubricate/clm 1.0 0.001",
+                  "Unknown pair_style lubricate/clm keyword: 0.001 (usage:"},
+        ErrorCase{"nonnumeric_hmin", two_spheres, "pair_style lubricate/clm 1.0 hmin small",
+                  "hmin must be a number, got 'small'"},
+        ErrorCase{"nonnumeric_hmax", two_spheres, "pair_style lubricate/clm 1.0 hmax 5%",
+                  "hmax must be a number, got '5%'"},
+        ErrorCase{"negative_hmax", two_spheres, "pair_style lubricate/clm 1.0 hmax -0.05",
+                  "hmax = -0.05 must be larger than hmin = 0.001"},
         ErrorCase{"negative_eta", two_spheres, "pair_style lubricate/clm -1", "eta_f = -1 must be >= 0"},
         ErrorCase{"unknown_keyword", two_spheres, "pair_style lubricate/clm 1.0 hmid 0.01",
                   "Unknown pair_style lubricate/clm keyword: hmid"},
@@ -66,10 +77,23 @@ INSTANTIATE_TEST_SUITE_P(
                   "resistance must be jo or poly"},
         ErrorCase{"coeff_count", two_spheres + ok_style, "pair_coeff * * 1000 500 1.0",
                   "takes 6 arguments, got 5"},
+        ErrorCase{"coeff_extra", two_spheres + ok_style, "pair_coeff * * 1000 500 1.0 1.0 0.5",
+                  "takes 6 arguments, got 7"},
+        ErrorCase{"coeff_types_only", two_spheres + ok_style, "pair_coeff * *",
+                  "takes 6 arguments, got 2"},
         ErrorCase{"coeff_negative", two_spheres + ok_style, "pair_coeff * * 1000 -1 1.0 1.0",
                   "kt = -1 must be >= 0"},
+        ErrorCase{"coeff_negative_fcl", two_spheres + ok_style, "pair_coeff * * 1000 500 1.0 -2",
+                  "F_CL = -2 must be >= 0"},
         ErrorCase{"coeff_nonnumeric", two_spheres + ok_style, "pair_coeff * * 1000 500 one 1.0",
-                  "Expected floating point"},
+                  "Pair coeff lubricate/clm: mu must be a number, got 'one' (usage: pair_coeff I J "
+                  "kn kt mu F_CL)"},
+        ErrorCase{"coeff_type_out_of_range", two_spheres + ok_style,
+                  "pair_coeff 1 3 1000 500 1.0 1.0", "Numeric index 3 is out of bounds (1-2)"},
+        ErrorCase{"coeff_types_reversed", two_spheres + ok_style, "pair_coeff 2* 1 1000 500 1.0 1.0",
+                  "no type pair selected"},
+        ErrorCase{"coeff_before_style", two_spheres, "pair_coeff * * 1000 500 1.0 1.0",
+                  "Pair_coeff command without a pair style"},
         ErrorCase{"kn_zero", two_spheres + ok_style, "pair_coeff * * 0 500 1.0 1.0",
                   "kn must be > 0"},
         ErrorCase{"type_pair_unset",
@@ -88,11 +112,51 @@ INSTANTIATE_TEST_SUITE_P(
                   "create_atoms 1 single 0 0 0\nmass 1 1.0\ncomm_modify vel yes\n"
                   "pair_style lubricate/clm 1.0\npair_coeff * * 1000 500 1 1\n",
                   "run 0", "requires per-atom radius, rmass, omega and torque"},
+        ErrorCase{"atom_ids_off",
+                  "units lj\natom_style sphere\natom_modify id no\nregion box block -4 4 -4 4 -4 4\n"
+                  "create_box 1 box\ncreate_atoms 1 single 0 0 0\ncomm_modify vel yes\n"
+                  "pair_style lubricate/clm 1.0\npair_coeff * * 1000 500 1 1\n",
+                  "run 0", "requires atom IDs for its contact history"},
+        ErrorCase{"newton_changed_between_runs",
+                  two_spheres + "newton on\n" + ok_style + "pair_coeff * * 1000 500 1 1\nrun 0\n",
+                  "newton off on\nrun 0",
+                  "newton pair changed to off after the first run, but the contact history is "
+                  "kept for newton pair on"},
         ErrorCase{"deform_before_pair",
                   two_spheres + "change_box all triclinic\ncomm_modify vel yes\n"
                   "fix d all deform 1 xy erate 0.01 remap v\n",
                   "pair_style lubricate/clm 1.0\npair_coeff * * 1000 500 1 1\nrun 0",
                   "must be defined before fix d deform"}),
+    [](const ::testing::TestParamInfo<ErrorCase> &info) { return std::string(info.param.name); });
+
+// argument mistakes of the computes (the fixes' are in test_nonaffine.cpp, vcorr/clm's in
+// test_vcorr.cpp, the keyword errors of stress/clm in test_computes.cpp)
+class ComputeErrors : public ::testing::TestWithParam<ErrorCase> {};
+
+TEST_P(ComputeErrors, ClearMessage)
+{
+  const ErrorCase &c = GetParam();
+  LammpsSession lmp;
+  lmp.run(c.setup);
+  const std::string err = lmp.error_of(c.trigger);
+  EXPECT_NE(err.find(c.message), std::string::npos) << "got: " << err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Documented, ComputeErrors,
+    ::testing::Values(
+        ErrorCase{"stress_extra_argument", two_spheres + ok_style, "compute s all stress/clm 5",
+                  "Unknown compute stress/clm keyword: 5 (usage: compute ID group stress/clm"},
+        ErrorCase{"stress_rate_nonnumeric", two_spheres + ok_style,
+                  "compute s all stress/clm rate fast",
+                  "Compute stress/clm: rate must be a number, got 'fast'"},
+        ErrorCase{"stress_temperature_unknown", two_spheres + ok_style,
+                  "pair_coeff * * 1000 500 1 1\ncompute s all stress/clm ke T\n"
+                  "thermo_style custom step c_s[1]\nrun 0",
+                  "could not find temperature compute ID T"},
+        ErrorCase{"contacts_before_pair_style", two_spheres,
+                  "compute c all contacts/clm\nthermo_style custom step c_c[1]\nrun 0",
+                  "Compute contacts/clm requires pair_style lubricate/clm"}),
     [](const ::testing::TestParamInfo<ErrorCase> &info) { return std::string(info.param.name); });
 
 TEST(PairNoNaN, DeepOverlapGivesFiniteForces)

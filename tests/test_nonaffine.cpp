@@ -302,7 +302,7 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"window_negative", "fix na all nonaffine/clm window -5",
                   "Fix nonaffine/clm: window = -5 must be >= 0"},
         ErrorCase{"window_not_integer", "fix na all nonaffine/clm window 2.5",
-                  "Expected integer parameter instead of '2.5'"},
+                  "Fix nonaffine/clm: window must be an integer, got '2.5'"},
         ErrorCase{"unknown_keyword", "fix na all nonaffine/clm every 10",
                   "Unknown fix nonaffine/clm keyword: every"},
         ErrorCase{"respa", "fix na all nonaffine/clm\nrun_style respa 2 2\nrun 0",

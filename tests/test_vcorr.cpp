@@ -169,7 +169,10 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"rmax_not_positive", windowed_fix + "compute vc all vcorr/clm na 0 10",
                   "Compute vcorr/clm: rmax = 0 must be > 0"},
         ErrorCase{"rmax_not_numeric", windowed_fix + "compute vc all vcorr/clm na far 10",
-                  "Expected floating point parameter instead of 'far'"},
+                  "Compute vcorr/clm: rmax must be a number, got 'far'"},
+        ErrorCase{"arguments_in_wrong_order", windowed_fix + "compute vc all vcorr/clm 1.5 10 na",
+                  "Compute vcorr/clm: nbins must be an integer, got 'na' (usage: compute ID group "
+                  "vcorr/clm fix-ID rmax nbins)"},
         ErrorCase{"nbins_not_positive", windowed_fix + "compute vc all vcorr/clm na 1.5 0",
                   "Compute vcorr/clm: nbins = 0 must be >= 1"},
         ErrorCase{"unknown_fix", windowed_fix + "compute vc all vcorr/clm nope 1.5 10\nrun 0",

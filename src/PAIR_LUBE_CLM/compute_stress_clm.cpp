@@ -12,6 +12,7 @@
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
+#include "input_args.h"
 #include "pair_lubricate_clm.h"
 #include "update.h"
 
@@ -20,6 +21,7 @@
 using namespace LAMMPS_NS;
 
 static constexpr int NPER = 6 * PairLubricateCLM::NPARTS;    // per-atom columns
+static const char USAGE[] = "compute ID group stress/clm [ke temp-ID] [rate gdot]";
 
 /* ---------------------------------------------------------------------- */
 
@@ -50,18 +52,19 @@ ComputeStressCLM::ComputeStressCLM(LAMMPS *lmp, int narg, char **arg) :
   int iarg = 3;
   while (iarg < narg) {
     const std::string key = arg[iarg];
-    if (iarg + 1 >= narg)
-      error->all(FLERR, "Illegal compute {} command: keyword {} needs a value", style, key);
     if (peratom)
       error->all(FLERR, "Compute stress/clm/atom takes no keywords, got {}", key);
+    // an unknown word first: a stray number is an extra argument, not a keyword without value
+    if (key != "ke" && key != "rate")
+      error->all(FLERR, "Unknown compute stress/clm keyword: {} (usage: {})", key, USAGE);
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Illegal compute {} command: keyword {} needs a value", style, key);
     if (key == "ke") {
       delete[] id_temp;
       id_temp = utils::strdup(arg[iarg + 1]);
     } else if (key == "rate") {
-      rate = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      rate = LubeCLM::number_arg(lmp, "Compute stress/clm", "rate", arg[iarg + 1], USAGE);
       if (rate <= 0.0) error->all(FLERR, "Compute stress/clm: rate = {} must be > 0", rate);
-    } else {
-      error->all(FLERR, "Unknown compute stress/clm keyword: {}", key);
     }
     iarg += 2;
   }

@@ -6,6 +6,7 @@
 #include "compute_vcorr_clm.h"
 
 #include "fix_nonaffine_clm.h"
+#include "input_args.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -35,9 +36,10 @@ ComputeVcorrCLM::ComputeVcorrCLM(LAMMPS *lmp, int narg, char **arg) :
                "rmax nbins', got {} arguments after the style",
                narg - 3);
   source_id = arg[3];
-  rmax = utils::numeric(FLERR, arg[4], false, lmp);
+  const char *usage = "compute ID group vcorr/clm fix-ID rmax nbins";
+  rmax = LubeCLM::number_arg(lmp, "Compute vcorr/clm", "rmax", arg[4], usage);
   if (rmax <= 0.0) error->all(FLERR, "Compute vcorr/clm: rmax = {} must be > 0", rmax);
-  nbins = utils::inumeric(FLERR, arg[5], false, lmp);
+  nbins = LubeCLM::integer_arg(lmp, "Compute vcorr/clm", "nbins", arg[5], usage);
   if (nbins < 1) error->all(FLERR, "Compute vcorr/clm: nbins = {} must be >= 1", nbins);
   bin_width = rmax / nbins;
 

@@ -4,6 +4,7 @@
 ------------------------------------------------------------------------- */
 
 #include "fix_nonaffine_clm.h"
+#include "input_args.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -73,7 +74,8 @@ void FixNonaffineCLM::parse_keywords(int nkeys, char **keys)
     if (k + 1 >= nkeys)
       error->all(FLERR, "Illegal fix nonaffine/clm command: keyword {} needs a value", key);
     if (key == "window") {
-      window = utils::inumeric(FLERR, keys[k + 1], false, lmp);
+      window = LubeCLM::integer_arg(lmp, "Fix nonaffine/clm", "window", keys[k + 1],
+                                    "fix ID group nonaffine/clm [window N]");
       if (window < 0)
         error->all(FLERR, "Fix nonaffine/clm: window = {} must be >= 0 (steps; 0 = off)", window);
     } else {

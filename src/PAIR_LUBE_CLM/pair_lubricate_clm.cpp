@@ -5,6 +5,7 @@
 
 #include "pair_lubricate_clm.h"
 #include "pair_lubricate_clm_eval.h"
+#include "input_args.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -26,6 +27,12 @@ using namespace LubeCLM;
 using MathConst::MY_PI;
 
 static constexpr double BIG = 1.0e300;
+static const char STYLE_NAME[] = "Pair style lubricate/clm";
+static const char STYLE_USAGE[] =
+    "pair_style lubricate/clm eta_f [hmin f] [hmax f] [pump kk|seed] [friction clm|lfdem] "
+    "[resistance jo|poly]";
+static const char COEFF_NAME[] = "Pair coeff lubricate/clm";
+static const char COEFF_USAGE[] = "pair_coeff I J kn kt mu F_CL";
 
 /* ---------------------------------------------------------------------- */
 
@@ -33,7 +40,7 @@ PairLubricateCLM::PairLubricateCLM(LAMMPS *lmp) :
     Pair(lmp), vatom_part(nullptr), eta(0.0), hmin_factor(0.001), hmax_factor(0.05),
     resistance_set(ResistanceSet::JeffreyOnishi), pump_form(PumpForm::KimKarrila),
     friction_rule(FrictionRule::CLM), kn(nullptr), kt(nullptr), mu(nullptr), fcl(nullptr),
-    atom_ntypes(0), dt(0.0), nmax_part(0), maxrad(nullptr), fix_history(nullptr), neighprev(0), overlap_seen(false),
+    atom_ntypes(0), dt(0.0), nmax_part(0), maxrad(nullptr), fix_history(nullptr), history_newton(-1), neighprev(0), overlap_seen(false),
     overlap_warned(false)
 {
   single_enable = 1;
@@ -207,7 +214,7 @@ void PairLubricateCLM::settings(int narg, char **arg)
   if (narg < 1)
     error->all(FLERR, "Illegal pair_style lubricate/clm command: missing fluid viscosity eta_f");
 
-  eta = utils::numeric(FLERR, arg[0], false, lmp);
+  eta = number_arg(lmp, STYLE_NAME, "eta_f (the first argument)", arg[0], STYLE_USAGE);
   if (eta < 0.0) error->all(FLERR, "Pair style lubricate/clm: eta_f = {} must be >= 0", eta);
 
   hmin_factor = 0.001;
@@ -219,13 +226,17 @@ void PairLubricateCLM::settings(int narg, char **arg)
   int iarg = 1;
   while (iarg < narg) {
     const std::string key = arg[iarg];
+    // an unknown word first: a stray number is an extra argument, not a keyword without value
+    if (key != "hmin" && key != "hmax" && key != "pump" && key != "friction" && key != "resistance")
+      error->all(FLERR, "Unknown pair_style lubricate/clm keyword: {} (usage: {})", key,
+                 STYLE_USAGE);
     if (iarg + 1 >= narg)
       error->all(FLERR, "Illegal pair_style lubricate/clm command: keyword {} needs a value", key);
     const std::string val = arg[iarg + 1];
     if (key == "hmin") {
-      hmin_factor = utils::numeric(FLERR, val, false, lmp);
+      hmin_factor = number_arg(lmp, STYLE_NAME, "hmin", val, STYLE_USAGE);
     } else if (key == "hmax") {
-      hmax_factor = utils::numeric(FLERR, val, false, lmp);
+      hmax_factor = number_arg(lmp, STYLE_NAME, "hmax", val, STYLE_USAGE);
     } else if (key == "pump") {
       if (val == "kk")
         pump_form = PumpForm::KimKarrila;
@@ -247,8 +258,6 @@ void PairLubricateCLM::settings(int narg, char **arg)
         resistance_set = ResistanceSet::StockPoly;
       else
         error->all(FLERR, "Pair style lubricate/clm: resistance must be jo or poly, not {}", val);
-    } else {
-      error->all(FLERR, "Unknown pair_style lubricate/clm keyword: {}", key);
     }
     iarg += 2;
   }
@@ -284,7 +293,7 @@ void PairLubricateCLM::coeff(int narg, char **arg)
   const char *names[4] = {"kn", "kt", "mu", "F_CL"};
   double value[4];
   for (int m = 0; m < 4; m++) {
-    value[m] = utils::numeric(FLERR, arg[2 + m], false, lmp);
+    value[m] = number_arg(lmp, COEFF_NAME, names[m], arg[2 + m], COEFF_USAGE);
     if (value[m] < 0.0)
       error->all(FLERR, "Pair coeff lubricate/clm: {} = {} must be >= 0", names[m], value[m]);
   }
@@ -316,6 +325,10 @@ void PairLubricateCLM::init_style()
     error->all(FLERR,
                "Pair style lubricate/clm requires ghost atoms to store velocity: add "
                "'comm_modify vel yes'");
+  if (!atom->tag_enable)
+    error->all(FLERR,
+               "Pair style lubricate/clm requires atom IDs for its contact history: remove "
+               "'atom_modify id no'");
 
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
   dt = update->dt;
@@ -325,10 +338,18 @@ void PairLubricateCLM::init_style()
     fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
         history_id + "_DUMMY", fmt::format("{} all NEIGH_HISTORY {}", history_id, HISTORY_SIZE), 1));
     fix_history->pair = this;
+    history_newton = force->newton_pair;
   } else {
     fix_history = dynamic_cast<FixNeighHistory *>(modify->get_fix_by_id(history_id));
     if (!fix_history) error->all(FLERR, "Pair lubricate/clm could not find its history fix");
   }
+  // the history fix stores and exchanges contacts for the newton setting it was made with
+  if (history_newton >= 0 && force->newton_pair != history_newton)
+    error->all(FLERR,
+               "Pair style lubricate/clm: newton pair changed to {} after the first run, but the "
+               "contact history is kept for newton pair {}: set newton before the first run (or "
+               "write_restart, then read_restart with the new setting)",
+               force->newton_pair ? "on" : "off", history_newton ? "on" : "off");
 
   // largest radius per type sets the cut-offs of init_one()
   const int ntypes = atom->ntypes;

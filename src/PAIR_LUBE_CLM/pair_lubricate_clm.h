@@ -98,6 +98,7 @@ class PairLubricateCLM : public Pair {
 
   class FixNeighHistory *fix_history;
   std::string history_id;
+  int history_newton;                // newton pair when the history fix was made (it keeps it)
   int neighprev;                     // search hint of single()
   bool overlap_seen, overlap_warned; // an overlap above OVERLAP_WARN d_ij (this rank)
   static constexpr double OVERLAP_WARN = 0.1;

@@ -1,0 +1,43 @@
+/* ----------------------------------------------------------------------
+   lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
+   GPL-2.0, like LAMMPS.
+
+   Numeric command arguments whose errors name the argument and the usage:
+   utils::numeric() alone says only "Expected floating point parameter
+   instead of 'x'", which does not tell a user which of six numbers, or that
+   a keyword came where a number belongs.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_LUBECLM_INPUT_ARGS_H
+#define LMP_LUBECLM_INPUT_ARGS_H
+
+#include "error.h"
+#include "lammps.h"
+#include "utils.h"
+
+#include <string>
+
+namespace LubeCLM {
+
+// `command` names the command ("Pair style lubricate/clm"), `usage` its syntax
+inline double number_arg(LAMMPS_NS::LAMMPS *lmp, const std::string &command, const std::string &name,
+                         const std::string &value, const std::string &usage)
+{
+  if (!LAMMPS_NS::utils::is_double(value))
+    lmp->error->all(FLERR, "{}: {} must be a number, got '{}' (usage: {})", command, name, value,
+                    usage);
+  return LAMMPS_NS::utils::numeric(FLERR, value, false, lmp);
+}
+
+inline int integer_arg(LAMMPS_NS::LAMMPS *lmp, const std::string &command, const std::string &name,
+                       const std::string &value, const std::string &usage)
+{
+  if (!LAMMPS_NS::utils::is_integer(value))
+    lmp->error->all(FLERR, "{}: {} must be an integer, got '{}' (usage: {})", command, name, value,
+                    usage);
+  return LAMMPS_NS::utils::inumeric(FLERR, value, false, lmp);
+}
+
+}    // namespace LubeCLM
+
+#endif
