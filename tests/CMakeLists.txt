@@ -38,6 +38,7 @@ lubeclm_lammps_test(invariants 2 test_invariants.cpp)
 lubeclm_lammps_test(computes 2 test_computes.cpp)
 lubeclm_lammps_test(nonaffine 2 test_nonaffine.cpp)
 lubeclm_lammps_test(vcorr 2 test_vcorr.cpp)
+lubeclm_lammps_test(decomposition 4 test_decomposition.cpp)
 
 add_subdirectory(model)
 
@@ -47,8 +48,15 @@ set(example_dir ${CMAKE_CURRENT_BINARY_DIR}/example_shear)
 foreach(f in.shear_phi0.55 in.packing)
   configure_file(${PROJECT_SOURCE_DIR}/examples/shear/${f} ${example_dir}/${f} COPYONLY)
 endforeach()
+# sanitizer build (scripts/sanitize.sh): lmp is not instrumented, so the sanitizer runtime the
+# plugin needs is preloaded into the ranks (not into mpirun)
+set(LUBECLM_PRELOAD "" CACHE STRING "Libraries to LD_PRELOAD into lmp's MPI ranks")
+set(_lmp_preload)
+if(LUBECLM_PRELOAD)
+  set(_lmp_preload -x LD_PRELOAD=${LUBECLM_PRELOAD})
+endif()
 add_test(NAME example_shear_short
-         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:lmp>
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${_lmp_preload} $<TARGET_FILE:lmp>
                  -in in.shear_phi0.55 -log none -var strain 0.01 -var N 300
                  -var plugin $<TARGET_FILE:lubricateclmplugin>
          WORKING_DIRECTORY ${example_dir})
@@ -63,3 +71,11 @@ add_test(NAME analysis_force_pdf
 add_test(NAME analysis_fit_scripts
          COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fit_scripts.py
                  ${PROJECT_SOURCE_DIR}/examples/analysis)
+
+# the long run above jamming (tests/long/long_run.py), short: phi = 0.60, friction on, 20000
+# steps, finite, largest overlap below the pair style's warning threshold 0.1 d_ij
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/long)
+add_test(NAME long_run_short
+         COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/long/long_run.py --lmp $<TARGET_FILE:lmp>
+                 --plugin $<TARGET_FILE:lubricateclmplugin> --N 300 --steps 20000 --phis 0.60
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/long)

@@ -69,7 +69,12 @@ double LammpsSession::thermo(const std::string &keyword)
 
 double LammpsSession::variable(const std::string &name)
 {
-  return lammps_get_thermo(lmp_, ("v_" + name).c_str());
+  // lammps_get_thermo() knows only the built-in thermo keywords, not v_name
+  auto *value = static_cast<double *>(lammps_extract_variable(lmp_, name.c_str(), nullptr));
+  if (!value) throw std::runtime_error("no equal-style variable " + name);
+  const double result = *value;
+  lammps_free(value);
+  return result;
 }
 
 long LammpsSession::natoms()

@@ -26,7 +26,7 @@ class LammpsSession {
   // per-atom output of a fix or compute (f_ID, c_ID) ordered by atom ID
   std::vector<double> gather_output(const std::string &name, int count);
   double thermo(const std::string &keyword);
-  double variable(const std::string &name);
+  double variable(const std::string &name);    // an equal-style variable, evaluated now
   long natoms();
   void *handle() const { return lmp_; }
 
