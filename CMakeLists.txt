@@ -24,13 +24,21 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
+set(LUBECLM_LAMMPS_BUILD_DIR "" CACHE PATH
+    "Build folder of this project whose LAMMPS to use, building only the plugin and tests (sanitizer build)")
+if(LUBECLM_LAMMPS_BUILD_DIR)
+  include(cmake/lammps_from_build.cmake)
+else()
 # ---------------------------------------------------------------------------------------------
 # LAMMPS source: a tree given by the user, or the pinned Debian source package fetched into a
 # cache outside the repository (sha256-verified by scripts/fetch-lammps.sh).
+# Supported versions (README, "LAMMPS versions"; their sha256 are recorded in fetch-lammps.sh):
+#   20250204+dfsg.1-2   "4 Feb 2025", the default
+#   20260704+dfsg-2     "4 Jul 2026"  (-DLUBECLM_LAMMPS_VERSION=20260704+dfsg-2)
 set(LUBECLM_LAMMPS_VERSION "20250204+dfsg.1-2" CACHE STRING
     "Debian source package version of LAMMPS to fetch when LAMMPS_SOURCE_DIR is not given")
-set(LUBECLM_LAMMPS_SHA256 "3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7"
-    CACHE STRING "sha256 of the orig tarball of LUBECLM_LAMMPS_VERSION")
+set(LUBECLM_LAMMPS_SHA256 "" CACHE STRING
+    "sha256 of the orig tarball of LUBECLM_LAMMPS_VERSION (empty: the one recorded for a supported version)")
 set(LAMMPS_SOURCE_DIR "" CACHE PATH "Top folder of a LAMMPS source tree (empty: fetch the pinned one)")
 
 if(NOT LAMMPS_SOURCE_DIR)
@@ -69,13 +77,23 @@ set(WITH_JPEG OFF CACHE BOOL "" FORCE)
 set(WITH_PNG OFF CACHE BOOL "" FORCE)
 set(WITH_FFMPEG OFF CACHE BOOL "" FORCE)
 set(WITH_CURL OFF CACHE BOOL "" FORCE)
-foreach(_pkg GRANULAR COLLOID PLUGIN EXTRA-FIX EXTRA-COMPUTE KSPACE OPENMP)
+# GRANULAR, COLLOID, PLUGIN and OPENMP are what the plugin and its tests need; the others are
+# there for users' inputs (the compatibility build of scripts/test.sh leaves them out)
+set(LUBECLM_LAMMPS_PACKAGES "GRANULAR;COLLOID;PLUGIN;EXTRA-FIX;EXTRA-COMPUTE;KSPACE;OPENMP"
+    CACHE STRING "LAMMPS packages to build")
+foreach(_pkg GRANULAR COLLOID PLUGIN OPENMP)
+  if(NOT _pkg IN_LIST LUBECLM_LAMMPS_PACKAGES)
+    message(FATAL_ERROR "LUBECLM_LAMMPS_PACKAGES must contain ${_pkg}")
+  endif()
+endforeach()
+foreach(_pkg ${LUBECLM_LAMMPS_PACKAGES})
   set(PKG_${_pkg} ON CACHE BOOL "" FORCE)
 endforeach()
 set(CMAKE_BUILD_RPATH_USE_ORIGIN OFF)
 set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/lib" CACHE STRING "")
 # LAMMPS writes lmp and liblammps.so to CMAKE_BINARY_DIR, i.e. our top build folder
 add_subdirectory(${LAMMPS_SOURCE_DIR}/cmake lammps)
+endif()
 
 # ---------------------------------------------------------------------------------------------
 add_subdirectory(src/PAIR_LUBE_CLM)

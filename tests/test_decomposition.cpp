@@ -172,8 +172,10 @@ TEST(Decomposition, BoxFlipKeepsHistoryAndStress)
     set_up(lmp, "", "yes");
     lmp.run(tilt + "fix flipv all flipv/clm");
     flipped = shear_run(lmp, 20, 20);
-    corrected = *static_cast<double *>(
+    auto *count = static_cast<double *>(
         lammps_extract_fix(lmp.handle(), "flipv", LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR, 0, 0));
+    corrected = *count;
+    lammps_free(count);    // a fix's scalar is handed out in malloc'd memory
     double lo[3], hi[3], xy, yz, xz;
     int periodic[3], changed;
     lammps_extract_box(lmp.handle(), lo, hi, &xy, &yz, &xz, periodic, &changed);
