@@ -4,17 +4,28 @@
 #
 #   scripts/fetch-lammps.sh [version] [sha256]
 #
+# Supported versions (the sha256 of their orig tarballs is recorded here, so the second argument
+# is needed only for others): 20250204+dfsg.1-2 ("4 Feb 2025", the default) and 20260704+dfsg-2
+# ("4 Jul 2026").
+#
 # Environment: LUBECLM_CACHE (default ~/.cache/lubricate-clm).
 # The archive address is read from this machine's apt configuration; the system's apt state
 # is not touched (private sources, lists and cache directories under the cache folder).
 set -euo pipefail
 
 version=${1:-20250204+dfsg.1-2}
-sha=${2:-3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7}
+sha=${2:-}
+if [ -z "$sha" ]; then
+  case "$version" in
+    20250204+dfsg.1-2) sha=3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7 ;;
+    20260704+dfsg-2)   sha=cddbc45a047416bd48a4a0b87f24a5b61b3446982b74d18cafe619c22b17eb62 ;;
+    *) echo "fetch-lammps: no sha256 recorded for LAMMPS $version: pass it as the second argument" >&2
+       exit 1 ;;
+  esac
+fi
 suite=${LUBECLM_SUITE:-}
 cache=${LUBECLM_CACHE:-$HOME/.cache/lubricate-clm}
 upstream=${version%-*}                      # strip the Debian revision
-tarball="lammps_${upstream}.orig.tar.xz"
 srcdir="$cache/lammps-${upstream}"
 
 if [ -z "$suite" ]; then
@@ -29,10 +40,18 @@ if [ -f "$srcdir/.unpacked" ]; then
   echo "$srcdir"; exit 0
 fi
 
-verify() { [ -f "$cache/$tarball" ] && echo "$sha  $cache/$tarball" | sha256sum -c --status; }
+# the orig tarball is .tar.xz for 20250204, .tar.gz for 20260704: take whichever is present
+tarball=""
+find_tarball() {
+  tarball=""
+  for ext in tar.xz tar.gz tar.bz2; do
+    [ -f "$cache/lammps_${upstream}.orig.$ext" ] && { tarball="lammps_${upstream}.orig.$ext"; return; }
+  done
+}
+verify() { find_tarball; [ -n "$tarball" ] && echo "$sha  $cache/$tarball" | sha256sum -c --status; }
 
 if ! verify; then
-  rm -f "$cache/$tarball"
+  rm -f "$cache/lammps_${upstream}".orig.tar.*
   uri=""
   for f in /etc/apt/sources.list.d/*.sources; do
     [ -f "$f" ] || continue
@@ -63,8 +82,13 @@ SRC
 fi
 
 rm -rf "$srcdir.tmp"; mkdir -p "$srcdir.tmp"
-tar -xJf "$cache/$tarball" -C "$srcdir.tmp"
-top=$(find "$srcdir.tmp" -mindepth 1 -maxdepth 1 -type d | head -n 1)
-rm -rf "$srcdir"; mv "$top" "$srcdir"; rm -rf "$srcdir.tmp"
+tar -xf "$cache/$tarball" -C "$srcdir.tmp"
+# one top folder (20250204) or the tree itself at the top (20260704)
+if [ -d "$srcdir.tmp/cmake" ]; then
+  rm -rf "$srcdir"; mv "$srcdir.tmp" "$srcdir"
+else
+  top=$(find "$srcdir.tmp" -mindepth 1 -maxdepth 1 -type d | head -n 1)
+  rm -rf "$srcdir"; mv "$top" "$srcdir"; rm -rf "$srcdir.tmp"
+fi
 touch "$srcdir/.unpacked"
 echo "$srcdir"

@@ -77,7 +77,11 @@ void ComputeVcorrCLM::init()
 
   // the occasional list may be reused until the next reneighboring, while
   // atoms drift by up to half the skin: include the skin, as compute rdf does
+#if LAMMPS_VERSION_NUMBER < 20260704
   if ((neighbor->style == Neighbor::MULTI) || (neighbor->style == Neighbor::MULTI_OLD))
+#else
+  if (neighbor->style == Neighbor::MULTI)    // multi/old is gone in 4 Jul 2026
+#endif
     error->all(FLERR, "Compute vcorr/clm requires neighbor style bin or nsq");
   auto request = neighbor->add_request(this, NeighConst::REQ_OCCASIONAL);
   request->set_cutoff(rmax + neighbor->skin);

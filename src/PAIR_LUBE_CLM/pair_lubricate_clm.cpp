@@ -461,10 +461,12 @@ double PairLubricateCLM::radii2cut(double r1, double r2)
   return r1 + r2 + hmax_factor * pair_diameter(r1, r2);
 }
 
+#if LAMMPS_VERSION_NUMBER < 20260704
 double PairLubricateCLM::atom2cut(int i)
 {
   return radii2cut(atom->radius[i], atom->radius[i]);
 }
+#endif
 
 /* ---------------------------------------------------------------------- */
 

@@ -38,8 +38,14 @@ class PairLubricateCLM : public Pair {
   void reset_dt() override;
   double single(int, int, int, int, double, double, double, double &) override;
   void *extract(const char *, int &) override;
+#if LAMMPS_VERSION_NUMBER < 20260704
+  // cut-offs for neighbor style multi (LAMMPS 4 Jul 2026 dropped these hooks: there the skin
+  // alone covers the lubrication range, which init_style() requires anyway)
   double atom2cut(int) override;
   double radii2cut(double, double) override;
+#else
+  double radii2cut(double, double);
+#endif
 
   // per-pair quantities of single(), in svector (doc: "Output info")
   enum SingleExtra { GAP, GAP_OVER_DIJ, FN_CONTACT, FT_CONTACT, FRICTIONAL, FN_LUBE, FT_LUBE,
