@@ -95,6 +95,8 @@ set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/lib" CACHE STRING "")
 add_subdirectory(${LAMMPS_SOURCE_DIR}/cmake lammps)
 endif()
 
+include(cmake/lammps_version.cmake)
+
 # ---------------------------------------------------------------------------------------------
 add_subdirectory(src/PAIR_LUBE_CLM)
 # the paper's constitutive model: library + lubeclm-model tool (no LAMMPS dependency)

@@ -12,7 +12,8 @@ add_library(lubeclm_testing STATIC lammps_session.cpp mpi_gtest_main.cpp)
 target_link_libraries(lubeclm_testing PUBLIC lammps GTest::gtest)
 target_compile_definitions(lubeclm_testing PUBLIC
   LUBECLM_PLUGIN_FILE="$<TARGET_FILE:lubricateclmplugin>"
-  LUBECLM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  LUBECLM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LAMMPS_VERSION_NUMBER=${LAMMPS_VERSION_NUMBER})
 add_dependencies(lubeclm_testing lubricateclmplugin)
 
 set(LUBECLM_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")

@@ -115,12 +115,20 @@ TEST(Nonaffine, DriftAcrossTheShearedBoundaryThroughFlipsWithFlipv)
     expect_no_nonaffine_motion(lmp);
     auto *n = static_cast<double *>(
         lammps_extract_fix(lmp.handle(), "flipv", LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR, 0, 0));
+#if LAMMPS_VERSION_NUMBER < 20260704
     EXPECT_GT(*n, 0.0);    // the flips did re-image atoms
+#else
+    EXPECT_EQ(*n, 0.0);    // the fix stands down
+#endif
     lammps_free(n);
   }
   LammpsSession lmp;
   lmp.run(drift + "fix na all nonaffine/clm window 50\nrun 300 post no");
+#if LAMMPS_VERSION_NUMBER < 20260704
   EXPECT_GT(largest_magnitude(lmp.gather_output("f_na", COLUMNS)), 1e-3);
+#else
+  expect_no_nonaffine_motion(lmp);    // LAMMPS 4 Jul 2026 shifts the velocities at flips
+#endif
 }
 
 TEST(Nonaffine, FlipvErrors)

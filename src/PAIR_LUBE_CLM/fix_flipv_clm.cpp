@@ -14,6 +14,7 @@
 #include "fix_flipv_clm.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "memory.h"
@@ -58,7 +59,11 @@ FixFlipVCLM::~FixFlipVCLM()
 
 int FixFlipVCLM::setmask()
 {
+#if LAMMPS_VERSION_NUMBER >= 20260704
+  return 0;    // LAMMPS 4 Jul 2026 shifts the velocities at flips itself (see init())
+#else
   return PRE_EXCHANGE | POST_NEIGHBOR;
+#endif
 }
 
 /* ----------------------------------------------------------------------
@@ -83,6 +88,11 @@ void FixFlipVCLM::init()
                modify->fix[last_deform]->id);
   if (domain->h_rate[3] != 0.0)
     error->all(FLERR, "Fix flipv/clm does not support a deforming yz tilt");
+#if LAMMPS_VERSION_NUMBER >= 20260704
+  if (comm->me == 0)
+    error->warning(FLERR, "Fix flipv/clm does nothing with LAMMPS 4 Jul 2026 or later, which "
+                          "applies the remap v velocity shift at box flips itself");
+#endif
 }
 
 /* ---------------------------------------------------------------------- */

@@ -40,22 +40,23 @@ def main():
     ap.add_argument("--steps", type=int, default=1000000)
     ap.add_argument("--phis", nargs="+", default=["0.58", "0.60"])
     ap.add_argument("--rate", default="10.0", help="gdot/gdot_0 (friction on above 1)")
+    ap.add_argument("--kn", default="1.0e4", help="normal contact stiffness (the example's 1e4)")
     ap.add_argument("--max-overlap", type=float, default=0.1,
                     help="fail above this overlap / d_ij (the pair style's warning threshold)")
     ap.add_argument("--workdir", default=".")
     args = ap.parse_args()
 
     ok = True
-    print("| phi | N | steps | strain | max overlap/d_ij | ke min..max | pe min..max | sigma_xy min..max | wall s |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| phi | kn | N | steps | strain | max overlap/d_ij | ke min..max | pe min..max | sigma_xy min..max | wall s |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for phi in args.phis:
-        out = os.path.join(args.workdir, "long_phi%s.dat" % phi)
-        log = os.path.join(args.workdir, "long_phi%s.log" % phi)
+        out = os.path.join(args.workdir, "long_phi%s_kn%s.dat" % (phi, args.kn))
+        log = os.path.join(args.workdir, "long_phi%s_kn%s.log" % (phi, args.kn))
         every = max(1, min(1000, args.steps // 100))
         cmd = [args.lmp, "-in", os.path.join(HERE, "in.long_shear"), "-log", log, "-screen", "none",
                "-var", "plugin", args.plugin, "-var", "packing", os.path.join(ROOT, "examples", "shear", "in.packing"),
                "-var", "N", str(args.N), "-var", "phi", phi, "-var", "steps", str(args.steps),
-               "-var", "every", str(every), "-var", "rate", args.rate, "-var", "out", out]
+               "-var", "every", str(every), "-var", "rate", args.rate, "-var", "kn", args.kn, "-var", "out", out]
         start = time.time()
         rc = subprocess.call(cmd)
         wall = time.time() - start
@@ -72,8 +73,8 @@ def main():
         finite = all(math.isfinite(x) for r in rows for x in r)
         maxov = max(col(8))
         ke, pe, sxy = col(4), col(5), col(2)
-        print("| %s | %d | %d | %.3g | %.4f | %.3g..%.3g | %.3g..%.3g | %.3g..%.3g | %.0f |" % (
-            phi, args.N, args.steps, rows[-1][1], maxov, min(ke), max(ke), min(pe), max(pe),
+        print("| %s | %s | %d | %d | %.3g | %.4f | %.3g..%.3g | %.3g..%.3g | %.3g..%.3g | %.0f |" % (
+            phi, args.kn, args.N, args.steps, rows[-1][1], maxov, min(ke), max(ke), min(pe), max(pe),
             min(sxy), max(sxy), wall))
         with open(log) as f:
             warnings = sorted({l.strip() for l in f if l.startswith("WARNING")})
