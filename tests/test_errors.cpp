@@ -131,19 +131,8 @@ INSTANTIATE_TEST_SUITE_P(
 
 // argument mistakes of the computes (the fixes' are in test_nonaffine.cpp, vcorr/clm's in
 // test_vcorr.cpp, the keyword errors of stress/clm in test_computes.cpp)
-class ComputeErrors : public ::testing::TestWithParam<ErrorCase> {};
-
-TEST_P(ComputeErrors, ClearMessage)
-{
-  const ErrorCase &c = GetParam();
-  LammpsSession lmp;
-  lmp.run(c.setup);
-  const std::string err = lmp.error_of(c.trigger);
-  EXPECT_NE(err.find(c.message), std::string::npos) << "got: " << err;
-}
-
 INSTANTIATE_TEST_SUITE_P(
-    Documented, ComputeErrors,
+    Computes, PairErrors,
     ::testing::Values(
         ErrorCase{"stress_extra_argument", two_spheres + ok_style, "compute s all stress/clm 5",
                   "Unknown compute stress/clm keyword: 5 (usage: compute ID group stress/clm"},
