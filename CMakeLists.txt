@@ -77,11 +77,12 @@ set(WITH_JPEG OFF CACHE BOOL "" FORCE)
 set(WITH_PNG OFF CACHE BOOL "" FORCE)
 set(WITH_FFMPEG OFF CACHE BOOL "" FORCE)
 set(WITH_CURL OFF CACHE BOOL "" FORCE)
-# GRANULAR, COLLOID, PLUGIN and OPENMP are what the plugin and its tests need; the others are
-# there for users' inputs (the compatibility build of scripts/test.sh leaves them out)
+# GRANULAR, COLLOID and PLUGIN are what the plugin and its tests need, OPENMP the /omp style;
+# the others are there for users' inputs (the compatibility build of scripts/test.sh leaves
+# them out, and OPENMP too)
 set(LUBECLM_LAMMPS_PACKAGES "GRANULAR;COLLOID;PLUGIN;EXTRA-FIX;EXTRA-COMPUTE;KSPACE;OPENMP"
     CACHE STRING "LAMMPS packages to build")
-foreach(_pkg GRANULAR COLLOID PLUGIN OPENMP)
+foreach(_pkg GRANULAR COLLOID PLUGIN)
   if(NOT _pkg IN_LIST LUBECLM_LAMMPS_PACKAGES)
     message(FATAL_ERROR "LUBECLM_LAMMPS_PACKAGES must contain ${_pkg}")
   endif()

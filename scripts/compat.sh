@@ -4,8 +4,9 @@
 # When that source cannot be obtained, prints a loud SKIPPED line and exits 0.
 #
 # To keep a cold CI run short, this LAMMPS is compiled at -O0 (its objects are made once
-# and then come from ccache) with only the packages the plugin and the tests use; the plugin
-# itself is always compiled at -O3 (src/PAIR_LUBE_CLM/CMakeLists.txt).
+# and then come from ccache) with only the packages the plugin and the tests use, without
+# OPENMP (two thirds of the compile time): the /omp style is then compiled against this
+# LAMMPS's headers as an API check but not run. The plugin is always compiled at -O3.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 version=${LUBECLM_COMPAT_VERSION:-20260704+dfsg-2}
@@ -25,9 +26,10 @@ fi
 src=$(echo "$fetch_out" | tail -n 1)
 
 cmake -S . -B "$dir" -DLAMMPS_SOURCE_DIR="$src" -DLUBECLM_LAMMPS_VERSION="$version" \
-      "-DLUBECLM_LAMMPS_PACKAGES=GRANULAR;COLLOID;PLUGIN;EXTRA-FIX;OPENMP" \
+      "-DLUBECLM_LAMMPS_PACKAGES=GRANULAR;COLLOID;PLUGIN;EXTRA-FIX" \
       -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O0 -DCMAKE_C_FLAGS=-O0 >/dev/null
 cmake --build "$dir" -j "$(nproc)"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-"$dir/lmp" -h | sed -n 's/^Large-scale.*- \(.*\)$/compat: LAMMPS \1/p;/^LAMMPS version/p' | head -n 2
+"$dir/lmp" -h > "$dir/lmp-help.txt"
+echo "compat: LAMMPS $(sed -n 's/^Large-scale.* - //p' "$dir/lmp-help.txt")"
 ctest --test-dir "$dir" --output-on-failure

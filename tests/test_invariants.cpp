@@ -5,6 +5,8 @@
 
 #include "lammps_session.h"
 
+#define LAMMPS_LIB_MPI 1
+#include "library.h"
 
 #include <gtest/gtest.h>
 #include <mpi.h>
@@ -109,6 +111,11 @@ TEST(Invariants, OneAndTwoRanksAgree)
 
 TEST(Invariants, OpenMPThreadsAgreeWithSerial)
 {
+  {
+    LammpsSession probe;
+    if (!lammps_has_style(probe.handle(), "pair", "lubricate/clm/omp"))
+      GTEST_SKIP() << "LAMMPS built without the OPENMP package: no lubricate/clm/omp";
+  }
   const int n = 500;
   const ShearedState serial = sheared(MPI_COMM_WORLD, "on", n);
   const ShearedState threaded = sheared(MPI_COMM_WORLD, "on", n, 2);

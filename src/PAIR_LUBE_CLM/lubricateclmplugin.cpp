@@ -15,7 +15,9 @@
 #include "fix_flipv_clm.h"
 #include "fix_nonaffine_clm.h"
 #include "pair_lubricate_clm.h"
+#ifdef LUBECLM_OMP_STYLE
 #include "pair_lubricate_clm_omp.h"
+#endif
 
 using namespace LAMMPS_NS;
 
@@ -47,8 +49,10 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_creator<PairLubricateCLM>;
   add("pair", "lubricate/clm",
       "Lubrication + Critical Load Model contacts for dense suspensions (Ness & Sun)");
+#ifdef LUBECLM_OMP_STYLE    // LAMMPS built with the OPENMP package
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_creator<PairLubricateCLMOMP>;
   add("pair", "lubricate/clm/omp", "lubricate/clm on OpenMP threads (package omp)");
+#endif
 
   plugin.creator.v2 = (lammpsplugin_factory2 *) &style_creator<ComputeStressCLM, Compute>;
   add("compute", "stress/clm",
