@@ -5,7 +5,7 @@
 #
 # To keep a cold CI run short, this LAMMPS is compiled at -O0 (its objects are made once
 # and then come from ccache) with only the packages the plugin and the tests use, without
-# OPENMP (two thirds of the compile time): the /omp style is then compiled against this
+# OPENMP (87 of 744 objects, ~1 min of a cold run): the /omp style is then compiled against this
 # LAMMPS's headers as an API check but not run. The plugin is always compiled at -O3.
 set -euo pipefail
 cd "$(dirname "$0")/.."
