@@ -15,7 +15,8 @@ add_library(lubeclm_testing STATIC lammps_session.cpp mpi_gtest_main.cpp)
 target_link_libraries(lubeclm_testing PUBLIC lammps GTest::gtest)
 target_compile_definitions(lubeclm_testing PUBLIC
   LUBECLM_PLUGIN_FILE="$<TARGET_FILE:lubricateclmplugin>"
-  LUBECLM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  LUBECLM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LAMMPS_VERSION_NUMBER=${LAMMPS_VERSION_NUMBER})
 add_dependencies(lubeclm_testing lubricateclmplugin)
 
 set(LUBECLM_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
@@ -43,8 +44,13 @@ lubeclm_lammps_test(nonaffine 2 test_nonaffine.cpp)
 lubeclm_lammps_test(vcorr 2 test_vcorr.cpp)
 lubeclm_lammps_test(stress_control 2 test_stress_control.cpp)
 lubeclm_lammps_test(parameter_file 1 test_parameter_file.cpp)
+lubeclm_lammps_test(decomposition 4 test_decomposition.cpp)
 
 add_subdirectory(model)
+
+# sanitizer build (scripts/sanitize.sh): lmp is not instrumented, so the sanitizer runtime the
+# plugin needs is preloaded into the ranks (not into mpirun)
+set(LUBECLM_PRELOAD "" CACHE STRING "Libraries to LD_PRELOAD into lmp's MPI ranks")
 
 # analysis scripts (Debian's python3 with numpy/scipy)
 set(LUBECLM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python 3 with numpy, scipy and matplotlib")
@@ -64,6 +70,9 @@ function(lubeclm_example_test name dir input copies)
     set(opts ${CMAKE_CURRENT_SOURCE_DIR}/examples/compare_thermo.py --ref ${ref} --ranks ${np}
         --workdir ${CMAKE_CURRENT_BINARY_DIR}/example_runs/${name}.${np}
         --mpiexec ${MPIEXEC_EXECUTABLE})
+    if(LUBECLM_PRELOAD)
+      list(APPEND opts --preload ${LUBECLM_PRELOAD})
+    endif()
     if(NOT copies STREQUAL "NONE")
       list(APPEND opts --copy ${copies})
     endif()
@@ -109,3 +118,11 @@ add_test(NAME analysis_fit_scripts
 add_test(NAME analysis_flowcurve_scripts
          COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_flowcurve_scripts.py
                  ${PROJECT_SOURCE_DIR}/examples/flowcurve)
+
+# the long run above jamming (tests/long/long_run.py), short: phi = 0.60, friction on, 20000
+# steps, finite, largest overlap below the pair style's warning threshold 0.1 d_ij
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/long)
+add_test(NAME long_run_short
+         COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/long/long_run.py --lmp $<TARGET_FILE:lmp>
+                 --plugin $<TARGET_FILE:lubricateclmplugin> --N 300 --steps 20000 --phis 0.60
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/long)

@@ -46,9 +46,15 @@ class PairLubricateCLM : public Pair {
   void reset_dt() override;
   double single(int, int, int, int, double, double, double, double &) override;
   void *extract(const char *, int &) override;
+#if LAMMPS_VERSION_NUMBER < 20260704
+  // cut-offs for neighbor style multi (LAMMPS 4 Jul 2026 dropped these hooks: there the skin
+  // alone covers the lubrication range, which init_style() requires anyway)
   double atom2cut(int) override;
   double memory_usage() override;
   double radii2cut(double, double) override;
+#else
+  double radii2cut(double, double);
+#endif
 
   // per-pair quantities of single(), in svector (doc: "Output info")
   enum SingleExtra { GAP, GAP_OVER_DIJ, FN_CONTACT, FT_CONTACT, FRICTIONAL, FN_LUBE, FT_LUBE,
@@ -107,6 +113,7 @@ class PairLubricateCLM : public Pair {
 
   class FixNeighHistory *fix_history;
   std::string history_id;
+  int history_newton;                // newton pair when the history fix was made (it keeps it)
   int neighprev;                     // search hint of single()
   bool overlap_seen, overlap_warned; // an overlap above OVERLAP_WARN d_ij (this rank)
   static constexpr double OVERLAP_WARN = 0.1;

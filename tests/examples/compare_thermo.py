@@ -79,6 +79,7 @@ def main():
     ap.add_argument("--workdir", required=True, help="folder to run in (emptied first)")
     ap.add_argument("--copy", nargs="*", default=[], help="files copied into the folder first")
     ap.add_argument("--mpiexec", default="mpiexec")
+    ap.add_argument("--preload", help="LD_PRELOAD for the ranks (sanitizer builds)")
     ap.add_argument("--write", action="store_true", help="write the reference log instead")
     ap.add_argument("command", nargs=argparse.REMAINDER)
     args = ap.parse_args()
@@ -89,7 +90,8 @@ def main():
     for f in args.copy:
         shutil.copy(f, args.workdir)
     log = os.path.join(args.workdir, "log.lammps")
-    full = [args.mpiexec, "-np", str(args.ranks)] + cmd + ["-log", log, "-screen", "none"]
+    preload = ["-x", f"LD_PRELOAD={args.preload}"] if args.preload else []
+    full = [args.mpiexec, "-np", str(args.ranks)] + preload + cmd + ["-log", log, "-screen", "none"]
     done = subprocess.run(full, cwd=args.workdir, capture_output=True, text=True)
     if done.returncode != 0:
         sys.exit(f"FAILED: {' '.join(full)}\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}")
