@@ -20,7 +20,7 @@ set_target_properties(lubricateclmplugin PROPERTIES
 # -fno-semantic-interposition: calls inside the plugin bind locally and inline
 target_compile_options(lubricateclmplugin PRIVATE -Wall -Wextra -O3 -fno-semantic-interposition)
 
-# The pair loop runs ~15% fewer instructions with AVX2 + FMA (bench/README.md):
+# The pair loop runs ~13% fewer instructions with AVX2 + FMA (cachegrind, README "Speed"):
 # used when the build machine has them; -DLUBECLM_ARCH_FLAGS="" (portable) or
 # "-march=native" overrides.
 if(NOT DEFINED LUBECLM_ARCH_FLAGS)
