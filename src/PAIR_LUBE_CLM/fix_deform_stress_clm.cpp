@@ -35,9 +35,14 @@ using namespace FixConst;
 
 namespace {
 
-// what fix deform is given: an xy tilt (its rate is ours), remap v, flips
-std::vector<char *> deform_arguments(char **arg)
+// what fix deform is given: an xy tilt (its rate is ours), remap v, flips.
+// The box is checked here, before fix deform's constructor runs: an error
+// thrown from inside that constructor would leak what it has allocated.
+std::vector<char *> deform_arguments(LAMMPS *lmp, char **arg)
 {
+  if (!lmp->domain->triclinic)
+    lmp->error->all(FLERR, "Fix deform/stress/clm: tilt factors require triclinic box (create it "
+                           "with a prism region or change_box all triclinic)");
   static const char *fixed[] = {"1", "xy", "erate", "0.0", "remap", "v", "flip", "yes"};
   std::vector<char *> args{arg[0], arg[1], arg[2]};
   for (const char *word : fixed) args.push_back(const_cast<char *>(word));
@@ -51,7 +56,7 @@ constexpr int NSTATE = 4;    // restart: rate, sigma_avg, sigma_now, strain
 /* ---------------------------------------------------------------------- */
 
 FixDeformStressCLM::FixDeformStressCLM(LAMMPS *lmp, int narg, char **arg) :
-    FixDeformStressCLM(lmp, narg, arg, deform_arguments(arg))
+    FixDeformStressCLM(lmp, narg, arg, deform_arguments(lmp, arg))
 {
 }
 
