@@ -46,11 +46,11 @@ class PairLubricateCLM : public Pair {
   void reset_dt() override;
   double single(int, int, int, int, double, double, double, double &) override;
   void *extract(const char *, int &) override;
+  double memory_usage() override;
 #if LAMMPS_VERSION_NUMBER < 20260704
   // cut-offs for neighbor style multi (LAMMPS 4 Jul 2026 dropped these hooks: there the skin
   // alone covers the lubrication range, which init_style() requires anyway)
   double atom2cut(int) override;
-  double memory_usage() override;
   double radii2cut(double, double) override;
 #else
   double radii2cut(double, double);
