@@ -668,8 +668,7 @@ double PairLubricateCLM::single(int i, int j, int itype, int jtype, double rsq,
       shear[2] = stored[2];
     }
     const double zero[3] = {0.0, 0.0, 0.0};
-    const ContactCoeffs cc = {kn[itype][jtype], kt[itype][jtype], mu[itype][jtype],
-                              fcl[itype][jtype]};
+    const ContactCoeffs cc = contact_coeffs(itype, jtype);
     const ContactForce c =
         contact_force(cc, friction_rule, sep, radsum, zero, dt, shear, HistoryMode::ReadOnly);
     fforce += c.fn_over_r;

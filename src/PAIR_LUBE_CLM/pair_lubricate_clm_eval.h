@@ -239,8 +239,7 @@ template <bool TALLY, class Sink> void PairLubricateCLM::eval_pairs(int iifrom, 
         const double vtr[3] = {vt[0] - (del[2] * wr[1] - del[1] * wr[2]),
                                vt[1] - (del[0] * wr[2] - del[2] * wr[0]),
                                vt[2] - (del[1] * wr[0] - del[0] * wr[1])};
-        const LubeCLM::ContactCoeffs cc = {kn[itype][jtype], kt[itype][jtype], mu[itype][jtype],
-                                           fcl[itype][jtype]};
+        const LubeCLM::ContactCoeffs cc = contact_coeffs(itype, jtype);
         const LubeCLM::ContactForce c =
             LubeCLM::contact_force(cc, rule, sep, radsum, vtr, step, shear, mode);
         for (int k = 0; k < 3; k++) {
