@@ -28,7 +28,12 @@ TEST_P(JeffreyOnishiForms, SqueezeShearPumpMatchPublishedForms)
   const Case c = GetParam();
   const double l = c.aj / c.ai;
   const double xi = 2.0 * c.h / (c.ai + c.aj);
-  const Resistance r = resistance(c.ai, c.aj, c.h, ResistanceSet::JeffreyOnishi, PumpForm::KimKarrila);
+  // the pump is a resistance of the typeset law (resistance seed, pump kk);
+  // squeeze and shear are the same numbers in both Jeffrey-Onishi laws
+  const Resistance r = resistance(c.ai, c.aj, c.h, ResistanceSet::Seed, PumpForm::KimKarrila);
+  const Resistance jo = resistance(c.ai, c.aj, c.h, ResistanceSet::JeffreyOnishi, PumpForm::KimKarrila);
+  EXPECT_EQ(jo.squeeze_i, r.squeeze_i);
+  EXPECT_EQ(jo.shear_i, r.shear_i);
   EXPECT_NEAR(r.squeeze_i, c.ai * X11A(l, xi), 1e-12 * c.ai * X11A(l, xi));
   EXPECT_NEAR(r.shear_i, c.ai * Y11A(l, xi), 1e-12 * c.ai * Y11A(l, xi));
   EXPECT_NEAR(r.pump_i, Y11C(l, xi), 1e-12 * Y11C(l, xi));
@@ -49,7 +54,7 @@ TEST(JeffreyOnishi, EqualSpheresTextbookValues)
   for (double xi : {1e-4, 1e-3, 1e-2, 5e-2}) {
     const double L = std::log(1.0 / xi);
     const double a = 0.5, h = xi * a;
-    const Resistance r = resistance(a, a, h, ResistanceSet::JeffreyOnishi, PumpForm::KimKarrila);
+    const Resistance r = resistance(a, a, h, ResistanceSet::Seed, PumpForm::KimKarrila);
     EXPECT_NEAR(r.squeeze_i / a, 0.25 / xi + 9.0 / 40.0 * L + 3.0 / 112.0 * xi * L, 1e-12 / xi);
     EXPECT_NEAR(r.shear_i / a, L / 6.0, 1e-12 * L);
     EXPECT_NEAR(r.pump_i, 0.2 * L + 47.0 / 250.0 * xi * L, 1e-12 * L);
@@ -73,13 +78,18 @@ TEST(JeffreyOnishi, ReynoldsLimit)
 TEST(JeffreyOnishi, SymmetricUnderExchangeBitwise)
 {
   for (double h : {1e-4, 3.7e-3, 0.02}) {
-    const Resistance ij = resistance(0.5, 0.7, h, ResistanceSet::JeffreyOnishi, PumpForm::KimKarrila);
-    const Resistance ji = resistance(0.7, 0.5, h, ResistanceSet::JeffreyOnishi, PumpForm::KimKarrila);
+    const Resistance ij = resistance(0.5, 0.7, h, ResistanceSet::Seed, PumpForm::KimKarrila);
+    const Resistance ji = resistance(0.7, 0.5, h, ResistanceSet::Seed, PumpForm::KimKarrila);
     EXPECT_EQ(ij.squeeze_i, ji.squeeze_i);
     EXPECT_EQ(ij.squeeze_i, ij.squeeze_j);
     EXPECT_EQ(ij.shear_i, ji.shear_j);
     EXPECT_EQ(ij.pump_i, ji.pump_j);
     EXPECT_EQ(ij.pump_j, ji.pump_i);
+    // the pair resistance's modes are properties of the pair: the same for both orders
+    const Resistance pij = resistance(0.5, 0.7, h, ResistanceSet::JeffreyOnishi, PumpForm::KimKarrila);
+    const Resistance pji = resistance(0.7, 0.5, h, ResistanceSet::JeffreyOnishi, PumpForm::KimKarrila);
+    EXPECT_EQ(pij.sliding, pji.sliding);
+    EXPECT_EQ(pij.tilt, pji.tilt);
   }
 }
 
@@ -88,7 +98,7 @@ TEST(SeedPump, PaperLeadingCoefficient)
   // beta(4+beta)/(10(1+beta)^2) ln(1/xi), the seed's eq. (resistances c)
   for (double beta : {1.0, 1.4}) {
     const double ai = 0.5, aj = beta * ai, xi = 1e-6, h = xi * (ai + aj) / 2;
-    const Resistance r = resistance(ai, aj, h, ResistanceSet::JeffreyOnishi, PumpForm::Seed);
+    const Resistance r = resistance(ai, aj, h, ResistanceSet::Seed, PumpForm::Seed);
     const double lead = beta * (4 + beta) / (10 * std::pow(1 + beta, 2)) * std::log(1 / xi);
     EXPECT_NEAR(r.pump_i / lead, 1.0, 1e-4);
   }
@@ -98,7 +108,7 @@ TEST(StockPoly, EqualSpheresCoincideWithJeffreyOnishi)
 {
   // for equal spheres h/a_i = xi and the two sets are the same functions
   for (double h : {5e-4, 1e-2}) {
-    const Resistance jo = resistance(0.5, 0.5, h, ResistanceSet::JeffreyOnishi, PumpForm::KimKarrila);
+    const Resistance jo = resistance(0.5, 0.5, h, ResistanceSet::Seed, PumpForm::KimKarrila);
     const Resistance po = resistance(0.5, 0.5, h, ResistanceSet::StockPoly, PumpForm::KimKarrila);
     EXPECT_NEAR(po.squeeze_i, jo.squeeze_i, 1e-12 * jo.squeeze_i);
     EXPECT_NEAR(po.shear_i, jo.shear_i, 1e-12 * jo.shear_i);

@@ -128,6 +128,29 @@ TEST(StockReference, PolySetMatchesLubricatePolyTranslation)
   }
 }
 
+// The whole law, surface velocities included: unequal spheres with arbitrary
+// translation and rotation of both (no fix deform: stock then subtracts no
+// streaming velocity).
+TEST(StockReference, PolySetMatchesLubricatePolyTranslationAndRotation)
+{
+  const std::string motion = "set atom 1 vx 0.3 vy -0.2 vz 0.1\nset atom 2 vx -0.1 vy 0.05\n"
+                             "set atom 1 omega 0.1 -0.4 0.3\nset atom 2 omega -0.2 0.1 0.5";
+  for (const TwoSpheres &c : {TwoSpheres{0.5, 0.5, 0.01, motion}, TwoSpheres{0.5, 0.7, 0.012, motion},
+                              TwoSpheres{0.5, 0.7, 1e-4, motion}, TwoSpheres{0.7, 0.5, 3e-3, motion}}) {
+    const auto stock = two_sphere_run(c, stock_poly(c), "off");
+    for (const char *newton : {"on", "off"}) {
+      const auto ours = two_sphere_run(c, ours_poly, newton);
+      EXPECT_LT(max_relative_difference(ours, stock), 1e-12)
+          << "radii " << c.ai << " " << c.aj << " gap " << c.gap << " newton " << newton;
+    }
+    // the default law is not stock's: stock adds Y11C on omega_i - omega_j to the
+    // lever-arm torque of the sliding force, counting the spin resistance twice
+    const auto jo = two_sphere_run(c, "pair_style lubricate/clm 2.0\npair_coeff * * 1.0e4 0 0 0", "on");
+    const std::vector<double> jo_torque(jo.begin() + 6, jo.end()), stock_torque(stock.begin() + 6, stock.end());
+    EXPECT_GT(max_relative_difference(jo_torque, stock_torque), 0.1);
+  }
+}
+
 TEST(StockReference, PolySetMatchesLubricatePolyPumpTorque)
 {
   // counter-rotating equal spheres: no relative surface velocity, so stock's

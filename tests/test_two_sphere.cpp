@@ -9,7 +9,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 using namespace JeffreyOnishiReference;
@@ -25,12 +28,13 @@ struct Pair2 {
   std::string style_args;       // extra pair_style keywords
   std::string coeffs = "1000 500 1.0 1.0";
   std::string setup;            // velocities, omegas, ...
+  std::string units = "lj";
 };
 
 // Atom 1 at the origin, atom 2 at (a_i + a_j + gap, 0, 0); n = -x.
 void build(LammpsSession &lmp, const Pair2 &p)
 {
-  lmp.run("units lj\natom_style sphere\natom_modify map array\nboundary p p p\n"
+  lmp.run("units " + p.units + "\natom_style sphere\natom_modify map array\nboundary p p p\n"
           "region box block -6 6 -6 6 -6 6\ncreate_box 2 box\n"
           "create_atoms 1 single 0 0 0\n");
   lmp.run("create_atoms 2 single " + std::to_string(p.ai + p.aj + p.gap) + " 0 0");
@@ -92,41 +96,105 @@ TEST(TwoSphere, ReynoldsLimitAtSmallGap)
   EXPECT_GT(r.f[0] / reynolds, 1.0);
 }
 
-TEST(TwoSphere, ShearForceAndLeverArmTorque)
+// Translation of atom 1 along y at a gap small enough (xi ~ 1.7e-5) that the
+// rotational couplings are their published log terms to ~1e-7: the force is
+// a_i Y11A in full, the torques are its reciprocal couplings Y11B.
+TEST(TwoSphere, TranslationForceAndTorques)
 {
   Pair2 p;
+  p.gap = 1e-5;
+  p.style_args = "hmin 1e-7";
   p.setup = "set atom 1 vy 0.1";
   const Result r = forces_at_setup(p);
-  const double l = p.aj / p.ai;
-  const double fy = -6 * PI * p.eta * p.ai * Y11A(l, xi_of(p, p.gap)) * 0.1;
+  const double l = p.aj / p.ai, xi = xi_of(p, p.gap);
+  const double fy = -6 * PI * p.eta * p.ai * Y11A(l, xi) * 0.1;
   EXPECT_NEAR(r.f[1], fy, 1e-10 * std::fabs(fy));
   EXPECT_NEAR(r.f[4], -fy, 1e-10 * std::fabs(fy));
-  // Gamma = -a n x F at each surface, n = -x: both torques are a F_y along +z
-  EXPECT_NEAR(r.t[2], p.ai * fy, 1e-10 * std::fabs(p.ai * fy));
-  EXPECT_NEAR(r.t[5], p.aj * fy, 1e-10 * std::fabs(p.aj * fy));
   EXPECT_NEAR(r.f[0], 0.0, 1e-14);
+  // n = -x, n x v_1 = -0.1 z: T_1 = -4 pi eta a_i^2 Y11B(l) n x v_1 (reciprocal to
+  // the force of a spin), T_2 = -4 pi eta a_j^2 Y11B(1/l) n x v_1
+  const double ti = -4 * PI * p.eta * p.ai * p.ai * Y11B_log(l, xi) * -0.1;
+  const double tj = -4 * PI * p.eta * p.aj * p.aj * Y11B_log(1 / l, xi) * -0.1;
+  EXPECT_LT(ti, 0.0);    // the drag on the facing surface turns sphere 1 backwards
+  EXPECT_NEAR(r.t[2], ti, 1e-5 * std::fabs(ti));
+  EXPECT_NEAR(r.t[5], tj, 1e-5 * std::fabs(tj));
 }
 
-TEST(TwoSphere, PumpTorqueKimKarrila)
+// Spin of atom 1 about z: the published Y11B, Y11C and Y12C log terms.
+TEST(TwoSphere, SpinOfOneSphere)
 {
   Pair2 p;
+  p.gap = 1e-5;
+  p.style_args = "hmin 1e-7";
   p.setup = "set atom 1 omega 0.0 0.0 0.2";
   const Result r = forces_at_setup(p);
   const double l = p.aj / p.ai, xi = xi_of(p, p.gap);
+  // n x omega = (-x) x (0.2 z) = 0.2 y
+  const double fy = 4 * PI * p.eta * p.ai * p.ai * Y11B_log(l, xi) * 0.2;
+  const double ti = -8 * PI * p.eta * std::pow(p.ai, 3) * Y11C_log(l, xi) * 0.2;
+  const double tj = -PI * p.eta * std::pow(p.ai + p.aj, 3) * Y12C_log(l, xi) * 0.2;
+  EXPECT_LT(fy, 0.0);    // the facing surface of 1 moves along +y: dragged back
+  EXPECT_NEAR(r.f[1], fy, 1e-5 * std::fabs(fy));
+  EXPECT_NEAR(r.f[4], -fy, 1e-5 * std::fabs(fy));
+  EXPECT_NEAR(r.t[2], ti, 1e-5 * std::fabs(ti));
+  EXPECT_NEAR(r.t[5], tj, 1e-5 * std::fabs(tj));
+  // rotation about the line of centres is not resisted (X^C has no singular term)
+  p.setup = "set atom 1 omega 0.2 0.0 0.0";
+  const Result twist = forces_at_setup(p);
+  for (double v : twist.f) EXPECT_EQ(v, 0.0);
+  for (double v : twist.t) EXPECT_EQ(v, 0.0);
+}
+
+// Co-rotating equal spheres: their facing surfaces slide past each other, so
+// the spin is resisted: T = -(8 pi eta a^3 Y11C + pi eta (2a)^3 Y12C) omega on
+// each. The typeset law (resistance seed) resists only omega_1 - omega_2 = 0.
+TEST(TwoSphere, CoRotationIsResisted)
+{
+  Pair2 p;
+  p.ai = p.aj = 0.5;
+  p.gap = 1e-5;
+  p.setup = "set group all omega 0.0 0.0 0.2";
+  p.style_args = "hmin 1e-7";
+  const Result r = forces_at_setup(p);
+  const double xi = xi_of(p, p.gap), a = p.ai;
+  const double t = -(8 * PI * std::pow(a, 3) * Y11C_log(1, xi) +
+                     PI * std::pow(2 * a, 3) * Y12C_log(1, xi)) * p.eta * 0.2;
+  EXPECT_NEAR(r.t[2], t, 1e-5 * std::fabs(t));
+  EXPECT_NEAR(r.t[5], t, 1e-5 * std::fabs(t));
+  p.style_args = "hmin 1e-7 resistance seed";
+  const Result seed = forces_at_setup(p);
+  EXPECT_EQ(seed.t[2], 0.0);
+  EXPECT_EQ(seed.f[1], 0.0);
+}
+
+// The typeset law of the paper (resistance seed): shear force on the
+// translational velocity, lever-arm torques, pump torque Y11C on omega_1 - omega_2.
+TEST(TwoSphere, TypesetLawShearAndPumpKimKarrila)
+{
+  Pair2 p;
+  p.style_args = "resistance seed";
+  p.setup = "set atom 1 vy 0.1";
+  Result r = forces_at_setup(p);
+  const double l = p.aj / p.ai, xi = xi_of(p, p.gap);
+  const double fy = -6 * PI * p.eta * p.ai * Y11A(l, xi) * 0.1;
+  EXPECT_NEAR(r.f[1], fy, 1e-10 * std::fabs(fy));
+  // Gamma = -a n x F at each surface, n = -x: both torques are a F_y along +z
+  EXPECT_NEAR(r.t[2], p.ai * fy, 1e-10 * std::fabs(p.ai * fy));
+  EXPECT_NEAR(r.t[5], p.aj * fy, 1e-10 * std::fabs(p.aj * fy));
+
+  p.setup = "set atom 1 omega 0.0 0.0 0.2";
+  r = forces_at_setup(p);
   const double ti = -8 * PI * p.eta * std::pow(p.ai, 3) * Y11C(l, xi) * 0.2;
   const double tj = 8 * PI * p.eta * std::pow(p.aj, 3) * Y11C(1 / l, xi) * 0.2;
   EXPECT_NEAR(r.t[2], ti, 1e-10 * std::fabs(ti));
   EXPECT_NEAR(r.t[5], tj, 1e-10 * std::fabs(tj));
-  EXPECT_EQ(r.f[1], 0.0);    // no rotation term in the lubrication force (paper)
-  // rotation about the line of centres is not resisted
-  p.setup = "set atom 1 omega 0.2 0.0 0.0";
-  EXPECT_NEAR(forces_at_setup(p).t[0], 0.0, 1e-14);
+  EXPECT_EQ(r.f[1], 0.0);    // no rotation term in the typeset force
 }
 
-TEST(TwoSphere, PumpSeedForm)
+TEST(TwoSphere, TypesetLawPumpSeedForm)
 {
   Pair2 p;
-  p.style_args = "pump seed";
+  p.style_args = "resistance seed pump seed";
   p.setup = "set atom 1 omega 0.0 0.0 0.2";
   const Result r = forces_at_setup(p);
   const double b = p.aj / p.ai, xi = xi_of(p, p.gap), L = std::log(1 / xi);
@@ -179,7 +247,7 @@ TEST(TwoSphere, ThirdLawForUnequalSpheres)
   p.gap = 0.004;
   p.setup = "set atom 1 vx 0.3 vy -0.2 vz 0.1\nset atom 2 vx -0.1 vy 0.05\n"
             "set atom 1 omega 0.1 -0.4 0.3\nset atom 2 omega -0.2 0.1 0.5";
-  for (const char *set : {"resistance jo", "resistance jo pump seed"}) {
+  for (const char *set : {"resistance jo", "resistance seed", "resistance seed pump seed"}) {
     p.style_args = set;
     const Result r = forces_at_setup(p);
     for (int k = 0; k < 3; k++) EXPECT_EQ(r.f[k], -r.f[3 + k]) << set << " component " << k;
@@ -269,6 +337,7 @@ namespace {
 // velocity gdot L_y.
 std::vector<double> sheared_pair_forces(double y1)
 {
+  // spins of both atoms (not shifted across the boundary: the vorticity is uniform)
   const double gdot = 0.1, L = 8.0;
   const double y2 = y1 + 1.005, y2_wrapped = y2 >= L ? y2 - L : y2;
   auto num = [](double v) {
@@ -284,8 +353,12 @@ std::vector<double> sheared_pair_forces(double y1)
           "set group all diameter 1.0\nset group all density 1.0\ncomm_modify vel yes\n"
           "neighbor 0.3 bin\npair_style lubricate/clm 1.0\npair_coeff * * 1000 500 1 1\n"
           "set atom 1 vx " + num(gdot * y1) + "\nset atom 2 vx " + num(gdot * y2_wrapped) +
+          "\nset atom 1 omega 0.01 -0.02 -0.05\nset atom 2 omega -0.03 0.01 -0.04" +
           "\nfix shear all deform 1 xy erate " + num(gdot) + " remap v\ntimestep 1e-6\nrun 1 post no");
-  return lmp.gather("f", 3);
+  std::vector<double> out = lmp.gather("f", 3);
+  const std::vector<double> t = lmp.gather("torque", 3);
+  out.insert(out.end(), t.begin(), t.end());
+  return out;
 }
 
 }    // namespace
@@ -295,5 +368,98 @@ TEST(TwoSphere, LeesEdwardsBoundaryGivesTheInteriorForce)
   const auto inside = sheared_pair_forces(3.0);
   const auto across = sheared_pair_forces(7.5);    // atom 2 wrapped to y = 0.505
   ASSERT_GT(std::fabs(inside[0]), 1e-3);           // a real shear force along x
+  ASSERT_GT(std::fabs(inside[8]), 1e-4);           // and a real torque
   EXPECT_LT(max_relative_difference(across, inside), 1e-6);
+}
+
+// ------------------------------------------------ stress and LAMMPS units
+
+namespace {
+
+// compute stress/clm of two spheres with atom 2 sliding along y, in the
+// given LAMMPS units (the same numbers for every quantity)
+std::vector<double> two_sphere_stress(const std::string &units, Pair2 p)
+{
+  LammpsSession lmp;
+  p.units = units;
+  p.setup = "set atom 2 vy 0.1\ncompute s all stress/clm rate 0.2\n"
+            "thermo_style custom step c_s[3]\nrun 0 post no";
+  build(lmp, p);
+  auto **rows = (double **) lammps_extract_compute(lmp.handle(), "s", LMP_STYLE_GLOBAL, LMP_TYPE_ARRAY);
+  auto *vec = (double *) lammps_extract_compute(lmp.handle(), "s", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR);
+  std::vector<double> out(rows[1], rows[1] + 9);    // the fluid row
+  out.push_back(vec[2]);                            // eta_r
+  out.push_back(lmp.gather("f", 3)[1]);             // F_y on atom 1
+  return out;
+}
+
+}    // namespace
+
+// The fluid row of stress/clm, by hand from the force on atom 1: atom 1 at the
+// origin, atom 2 at r = a_i + a_j + gap on +x, so del = x_1 - x_2 = (-r, 0, 0)
+// and the only virial entry is W_xy = del_x F_y; its antisymmetric part xy - yx
+// is the same number (W_yx = del_y F_x = 0).
+TEST(TwoSphere, StressRowsAndAntisymmetricPartByHand)
+{
+  Pair2 p;
+  const std::vector<double> s = two_sphere_stress("lj", p);
+  const double r = p.ai + p.aj + p.gap, V = 12.0 * 12.0 * 12.0, fy = s[10];
+  ASSERT_GT(fy, 0.0);    // atom 2 (at larger x) moves along +y: a positive shear stress
+  const double wxy = -r * fy / V;
+  EXPECT_NEAR(s[3], wxy, 1e-14 * std::fabs(wxy));       // xy
+  EXPECT_NEAR(s[6], wxy, 1e-14 * std::fabs(wxy));       // xy - yx
+  for (int k : {0, 1, 2, 4, 5, 7, 8}) EXPECT_EQ(s[k], 0.0) << "column " << k + 1;
+  // eta_r = sigma_xy / (eta gdot) = -W_xy / (eta rate)
+  EXPECT_NEAR(s[9], -wxy / (p.eta * 0.2), 1e-12 * std::fabs(wxy / 0.2));
+}
+
+// eta_r is dimensionless: the same numbers in every LAMMPS unit system give the
+// same eta_r (forces carry vxmu2f, stresses nktv2p; eta_r must carry both)
+TEST(TwoSphere, RelativeViscosityIndependentOfUnits)
+{
+  Pair2 p;
+  const double lj = two_sphere_stress("lj", p)[9];
+  ASSERT_GT(lj, 0.0);
+  for (const char *units : {"real", "metal", "si", "cgs", "micro", "nano"})
+    EXPECT_NEAR(two_sphere_stress(units, p)[9], lj, 1e-10 * lj) << "units " << units;
+}
+
+// The lubrication timestep warning, in units real, at m / (ftm2v 6 pi eta
+// vxmu2f a_i X11A(h_min)) computed here with LAMMPS's real-unit constants
+// (update.cpp: ftm2v = 1/48.88821291^2, vxmu2f = 1.4393264316e4).
+TEST(TwoSphere, LubricationTimestepWarningInRealUnits)
+{
+  const double ftm2v = 1.0 / 48.88821291 / 48.88821291, vxmu2f = 1.4393264316e4;
+  Pair2 p;
+  p.coeffs = "1e-12 0 0 0";    // a negligible spring: only the lubrication limit matters
+  p.units = "real";
+  double smallest = 1e300;
+  {
+    LammpsSession lmp;
+    build(lmp, p);
+    const std::vector<double> m = lmp.gather("rmass", 1);
+    const double radius[2] = {p.ai, p.aj};
+    for (int a = 0; a < 2; a++)
+      for (int b = a; b < 2; b++) {
+        const double ai = radius[a], aj = radius[b];
+        const double hmin = 0.001 * 2 * ai * aj / (ai + aj), xi = 2 * hmin / (ai + aj);
+        const double drag = 6 * PI * p.eta * vxmu2f * ai * X11A(aj / ai, xi);
+        const double mred = m[a] * m[b] / (m[a] + m[b]);
+        smallest = std::min(smallest, mred / (ftm2v * drag));
+      }
+  }
+  auto warned_at = [&](double dt) {
+    LammpsSession lmp;
+    const std::string log = "lube_dt_warning.log";
+    lmp.run("log " + log);
+    build(lmp, p);
+    char step[64];
+    std::snprintf(step, sizeof(step), "timestep %.17g", dt);
+    lmp.run(std::string(step) + "\nfix nve all nve/sphere\nrun 0 post no\nlog none");
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return text.find("lubrication at h_min is integrated unstably") != std::string::npos;
+  };
+  EXPECT_FALSE(warned_at(0.95 * smallest));
+  EXPECT_TRUE(warned_at(1.05 * smallest));
 }

@@ -40,7 +40,7 @@ ComputeStressCLM::ComputeStressCLM(LAMMPS *lmp, int narg, char **arg) :
   } else {
     array_flag = 1;
     size_array_rows = NROWS;
-    size_array_cols = 6;
+    size_array_cols = NCOLS;
     extarray = 0;
     vector_flag = 1;
     size_vector = 3;
@@ -70,7 +70,7 @@ ComputeStressCLM::ComputeStressCLM(LAMMPS *lmp, int narg, char **arg) :
   }
 
   if (!peratom) {
-    memory->create(rows, NROWS, 6, "stress/clm:rows");
+    memory->create(rows, NROWS, NCOLS, "stress/clm:rows");
     array = rows;
     vector = new double[size_vector];
   }
@@ -111,10 +111,12 @@ void ComputeStressCLM::compute_array()
   if (update->vflag_global != invoked_array)
     error->all(FLERR, "Virial was not tallied on needed timestep (compute stress/clm)");
 
-  double local[PairLubricateCLM::NPARTS * 6], parts[PairLubricateCLM::NPARTS * 6];
+  constexpr int NV = PairLubricateCLM::NVIRIAL;
+  static_assert(NV == NCOLS, "one column per virial component");
+  double local[PairLubricateCLM::NPARTS * NV], parts[PairLubricateCLM::NPARTS * NV];
   for (int p = 0; p < PairLubricateCLM::NPARTS; p++)
-    for (int k = 0; k < 6; k++) local[6 * p + k] = pair->virial_part[p][k];
-  MPI_Allreduce(local, parts, PairLubricateCLM::NPARTS * 6, MPI_DOUBLE, MPI_SUM, world);
+    for (int k = 0; k < NV; k++) local[NV * p + k] = pair->virial_part[p][k];
+  MPI_Allreduce(local, parts, PairLubricateCLM::NPARTS * NV, MPI_DOUBLE, MPI_SUM, world);
 
   const bool two_d = domain->dimension == 2;
   const double volume = domain->xprd * domain->yprd * (two_d ? 1.0 : domain->zprd);
@@ -126,24 +128,28 @@ void ComputeStressCLM::compute_array()
     ke = temperature->vector;
   }
 
-  for (int k = 0; k < 6; k++) {
-    const double fluid = parts[6 * PairLubricateCLM::FLUID + k];
-    const double normal = parts[6 * PairLubricateCLM::CONTACT_NORMAL + k];
-    const double tangential = parts[6 * PairLubricateCLM::CONTACT_TANGENTIAL + k];
+  for (int k = 0; k < NCOLS; k++) {
+    const double fluid = parts[NV * PairLubricateCLM::FLUID + k];
+    const double normal = parts[NV * PairLubricateCLM::CONTACT_NORMAL + k];
+    const double tangential = parts[NV * PairLubricateCLM::CONTACT_TANGENTIAL + k];
+    // the kinetic tensor is symmetric: no antisymmetric columns
+    const double kinetic = (ke && k < 6) ? ke[k] : 0.0;
     rows[FLUID][k] = fluid * scale;
     rows[CONTACT_NORMAL][k] = normal * scale;
     rows[CONTACT_TANGENTIAL][k] = tangential * scale;
     rows[CONTACT][k] = (normal + tangential) * scale;
-    rows[KINETIC][k] = ke ? ke[k] * scale : 0.0;
-    rows[TOTAL][k] = (fluid + normal + tangential + (ke ? ke[k] : 0.0)) * scale;
+    rows[KINETIC][k] = kinetic * scale;
+    rows[TOTAL][k] = (fluid + normal + tangential + kinetic) * scale;
   }
   if (two_d)
     for (auto &row : {TOTAL, FLUID, CONTACT, CONTACT_NORMAL, CONTACT_TANGENTIAL, KINETIC})
-      rows[row][2] = rows[row][4] = rows[row][5] = 0.0;
+      rows[row][2] = rows[row][4] = rows[row][5] = rows[row][7] = rows[row][8] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
-   P, sigma_xy = -P_xy, eta_r = sigma_xy / (eta_f gdot)
+   P, sigma_xy = -P_xy, eta_r = sigma_xy / (eta_f gdot), with eta_f gdot
+   converted to pressure units (vxmu2f: viscosity x velocity x length ->
+   force; nktv2p: force / area -> pressure)
 ------------------------------------------------------------------------- */
 
 void ComputeStressCLM::compute_vector()
@@ -157,7 +163,8 @@ void ComputeStressCLM::compute_vector()
   vector[1] = -rows[TOTAL][3];
   const double gdot = rate > 0.0 ? rate : domain->h_rate[5] / domain->yprd;
   const double eta = pair->fluid_viscosity();
-  vector[2] = (gdot != 0.0 && eta > 0.0) ? vector[1] / (eta * gdot) : 0.0;
+  const double viscous_stress = eta * gdot * force->vxmu2f * force->nktv2p;
+  vector[2] = (gdot != 0.0 && eta > 0.0) ? vector[1] / viscous_stress : 0.0;
 }
 
 /* ----------------------------------------------------------------------

@@ -28,6 +28,8 @@ class ComputeStressCLM : public Compute {
 
   // rows of the global array
   enum Row { TOTAL, FLUID, CONTACT, CONTACT_NORMAL, CONTACT_TANGENTIAL, KINETIC, NROWS };
+  // columns: xx yy zz xy xz yz, then the antisymmetric part xy-yx xz-zx yz-zy
+  static constexpr int NCOLS = 9;
 
  private:
   class PairLubricateCLM *pair;

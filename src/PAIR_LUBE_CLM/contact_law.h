@@ -15,20 +15,9 @@
 
 #include <cmath>
 
+#include "vec3.h"
+
 namespace LubeCLM {
-
-inline double dot3(const double a[3], const double b[3])
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-// c = a x b
-inline void cross3(const double a[3], const double b[3], double c[3])
-{
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
-}
 
 // clm:   |F_t| <= mu |F_n|           if |F_n| > F_CL, else 0  (the paper)
 // lfdem: |F_t| <= mu (|F_n| - F_CL)  if |F_n| > F_CL, else 0  (LF_DEM)

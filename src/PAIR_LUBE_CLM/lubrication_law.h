@@ -2,31 +2,35 @@
    lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
    GPL-2.0, like LAMMPS.
 
-   Near-field lubrication resistances of two unequal spheres.
+   Near-field lubrication between two unequal spheres: the resistance
+   coefficients and the forces and torques of a pair.
 
-   Pure functions of the two radii and the effective gap: no LAMMPS
-   dependency, so the unit tests call them directly.
+   Pure functions of the radii, the effective gap and the velocities: no
+   LAMMPS dependency, so the unit tests call them directly.
+   doc/pair_lubricate_clm.rst has the equations and the table of each term.
 
-   Conventions (doc/pair_lubricate_clm.rst has the table):
-     F_i     = -6 pi eta [ squeeze (v_ij.n) n + shear (I - nn) v_ij ]
-     Gamma_i = -8 pi eta a_i^3 pump_i (I - nn) w_ij  - a_i n x F_i
-   squeeze and shear have the dimension of a length, pump is dimensionless.
-
-   Resistance sets:
-     JeffreyOnishi  the near-field asymptotic forms of Jeffrey & Onishi
-                    (J. Fluid Mech. 139, 1984), written with the symmetric
-                    gap xi = 2 h / (a_i + a_j) and lambda = a_j / a_i:
-                      squeeze = a_i X11A = a_i [g1/xi + g2 ln(1/xi) + g3 xi ln(1/xi)]
-                      shear   = a_i Y11A = a_i [g2 ln(1/xi) + g3 xi ln(1/xi)]
-                    Both are symmetric under i <-> j, so F_ji = -F_ij exactly.
-                    They are evaluated from s = a_i + a_j and p = a_i a_j only,
-                    so the two orders of a pair give bitwise equal values.
-     StockPoly      the coefficient set of LAMMPS pair lubricate/poly
-                    (flaglog 1): gap scaled by a_i, no lambda in the O(log)
-                    squeeze term. Not symmetric: F_ji != -F_ij for a_i != a_j.
-   Pump forms:
-     KimKarrila     Y11C (Kim & Karrila eq. 9.27): 2l/(5(1+l)) ln(1/xi) + ...
-     Seed           the paper's beta(4+beta)/(10(1+beta)^2) ln(1/xi) + ...
+   Laws (pair_style keyword resistance):
+     JeffreyOnishi  (jo, default) the near-field, O(ln 1/xi), pair resistance
+                    of Jeffrey & Onishi (J. Fluid Mech. 139, 1984) / Kim &
+                    Karrila, translation and rotation of both spheres, written
+                    with the symmetric gap xi = 2 h / (a_i + a_j) as
+                      squeeze  X11A on (v_ij.n) n
+                      sliding  C_s on s = (I - nn) v_ij - (a_i w_i + a_j w_j) x n
+                      tilt     C_e on e = t (I - nn) v_ij - kappa (a_i w_i - a_j w_j) x n
+                    (t = (1/a_j - 1/a_i)/2, kappa = 1/(2 a*), a* = a_i a_j/(a_i + a_j)):
+                    dissipation C_s|s|^2 + C_e|e|^2 >= 0, a symmetric
+                    resistance matrix, no force on a rigidly moving pair. For
+                    pure translation it is Y11A; its log terms are JO's Y11A,
+                    Y11B, Y12B, Y11C and Y12C.
+     Seed           (seed) the law as typeset in the Ness & Sun paper: the
+                    shear force on the translational velocity only, a "pump"
+                    torque on omega_i - omega_j (pump kk: Y11C; pump seed: the
+                    paper's coefficient). Not dissipative, not reciprocal:
+                    for comparison only.
+     StockPoly      (poly) the law of LAMMPS pair lubricate/poly (flaglog 1,
+                    flagfld 0): per-sphere coefficients in the gap h/a_i, shear
+                    force on the relative surface velocity s, pump torque Y11C
+                    on omega_i - omega_j. F_ji != -F_ij for a_i != a_j.
 ------------------------------------------------------------------------- */
 
 #ifndef LUBECLM_LUBRICATION_LAW_H
@@ -34,16 +38,23 @@
 
 #include <cmath>
 
+#include "vec3.h"
+
 namespace LubeCLM {
 
-enum class ResistanceSet { JeffreyOnishi, StockPoly };
+// the law (pair_style keyword resistance); the values are stored in restart files
+enum class ResistanceSet { JeffreyOnishi = 0, StockPoly = 1, Seed = 2 };
+// pump coefficient of the Seed law (keyword pump)
 enum class PumpForm { KimKarrila, Seed };
 
-// Resistances felt by sphere i and by sphere j of one pair.
+// Resistances of one pair at one gap. Squeeze, shear and sliding have the
+// dimension of a length, tilt of a length^3, pump is dimensionless; forces are
+// 6 pi eta times (length x velocity), the pump torque 8 pi eta a^3 pump omega.
 struct Resistance {
-  double squeeze_i, squeeze_j;    // length
-  double shear_i, shear_j;        // length
-  double pump_i, pump_j;          // dimensionless
+  double squeeze_i, squeeze_j;    // X11A (all laws)
+  double shear_i, shear_j;        // Y11A on translation (Seed, StockPoly)
+  double pump_i, pump_j;          // torque on omega_i - omega_j (Seed, StockPoly)
+  double sliding, tilt;           // the two tangential modes (JeffreyOnishi)
 };
 
 // Pair length scale of the paper: d_ij = d_i d_j / (d_i + d_j) = 2 a_i a_j / (a_i + a_j).
@@ -65,11 +76,15 @@ struct GapSeries {
 
 // The coefficients of one pair (they depend on the radii only, so a pair
 // style can tabulate them per type pair), and the gap scale of each side:
-// x_i = h_eff * inv_scale_i. The Jeffrey-Onishi set shares one x = xi.
+// x_i = h_eff * inv_scale_i. The Jeffrey-Onishi and Seed laws share one x = xi.
 struct ResistanceCoeffs {
   double inv_scale_i, inv_scale_j;
   bool shared_gap;
   GapSeries squeeze_i, squeeze_j, shear_i, shear_j, pump_i, pump_j;
+  GapSeries sliding, tilt;
+  double ai, aj;
+  double tilt_t;    // t = (1/a_j - 1/a_i)/2: translation in the tilt mode (odd under i <-> j)
+  double kappa;     // 1/(2 a*) = (a_i + a_j)/(2 a_i a_j)
 };
 
 namespace JeffreyOnishi {
@@ -90,6 +105,20 @@ namespace JeffreyOnishi {
     // 16 a^4 - 45 a^3 b + 58 a^2 b^2 - 45 a b^3 + 16 b^4 in s, p
     const double quartic = 16.0 * s2 * s2 - 109.0 * p * s2 + 180.0 * p * p;
     return {0.0, 4.0 * p * (2.0 * s2 - 3.0 * p) / (15.0 * s3), 2.0 * quartic / (375.0 * s3)};
+  }
+
+  // sliding mode, C_s / (6 pi eta): a*/3 ln(1/xi) plus Y11A's O(xi ln) term,
+  // so that sliding + tilt t^2 = a_i Y11A for pure translation
+  inline GapSeries sliding(double s, double p)
+  {
+    return {0.0, p / (3.0 * s), shear(s, p).c_xlog};
+  }
+
+  // tilt mode, C_e / (6 pi eta) = (4/5) a*^3 ln(1/xi)
+  inline GapSeries tilt(double s, double p)
+  {
+    const double astar = p / s;
+    return {0.0, 0.8 * astar * astar * astar, 0.0};
   }
 
   // Y11C(xi; lambda): rotation of i relative to j (Kim & Karrila eq. 9.27)
@@ -143,21 +172,12 @@ namespace StockPoly {
 
 inline ResistanceCoeffs resistance_coeffs(double ai, double aj, ResistanceSet set, PumpForm pump)
 {
-  ResistanceCoeffs c;
-  if (set == ResistanceSet::JeffreyOnishi) {
-    const double s = ai + aj, p = ai * aj;
-    c.inv_scale_i = c.inv_scale_j = 2.0 / s;
-    c.shared_gap = true;
-    c.squeeze_i = c.squeeze_j = JeffreyOnishi::squeeze(s, p);
-    c.shear_i = c.shear_j = JeffreyOnishi::shear(s, p);
-    if (pump == PumpForm::KimKarrila) {
-      c.pump_i = JeffreyOnishi::pump_kk(aj / ai);
-      c.pump_j = JeffreyOnishi::pump_kk(ai / aj);
-    } else {
-      c.pump_i = JeffreyOnishi::pump_seed(aj / ai);
-      c.pump_j = JeffreyOnishi::pump_seed(ai / aj);
-    }
-  } else {
+  ResistanceCoeffs c{};
+  c.ai = ai;
+  c.aj = aj;
+  c.tilt_t = 0.5 * (1.0 / aj - 1.0 / ai);
+  c.kappa = 0.5 * (ai + aj) / (ai * aj);
+  if (set == ResistanceSet::StockPoly) {
     c.inv_scale_i = 1.0 / ai;
     c.inv_scale_j = 1.0 / aj;
     c.shared_gap = false;
@@ -167,13 +187,28 @@ inline ResistanceCoeffs resistance_coeffs(double ai, double aj, ResistanceSet se
     c.shear_j = StockPoly::shear(aj, ai / aj);
     c.pump_i = StockPoly::pump(aj / ai);
     c.pump_j = StockPoly::pump(ai / aj);
+    return c;
+  }
+  const double s = ai + aj, p = ai * aj;
+  c.inv_scale_i = c.inv_scale_j = 2.0 / s;
+  c.shared_gap = true;
+  c.squeeze_i = c.squeeze_j = JeffreyOnishi::squeeze(s, p);
+  c.shear_i = c.shear_j = JeffreyOnishi::shear(s, p);
+  c.sliding = JeffreyOnishi::sliding(s, p);
+  c.tilt = JeffreyOnishi::tilt(s, p);
+  if (pump == PumpForm::KimKarrila) {
+    c.pump_i = JeffreyOnishi::pump_kk(aj / ai);
+    c.pump_j = JeffreyOnishi::pump_kk(ai / aj);
+  } else {
+    c.pump_i = JeffreyOnishi::pump_seed(aj / ai);
+    c.pump_j = JeffreyOnishi::pump_seed(ai / aj);
   }
   return c;
 }
 
 // The resistances at effective gap heff (> 0, already clamped): one log and
-// one division for the Jeffrey-Onishi set (whose squeeze and shear are the
-// same for both spheres), one of each per side for the stock set.
+// one division for the laws with the symmetric gap, one of each per side for
+// the stock law.
 inline Resistance resistance(const ResistanceCoeffs &c, double heff)
 {
   const double xi = heff * c.inv_scale_i;
@@ -182,6 +217,8 @@ inline Resistance resistance(const ResistanceCoeffs &c, double heff)
   r.squeeze_i = c.squeeze_i.at(xi, inv_i, log_i);
   r.shear_i = c.shear_i.at(xi, inv_i, log_i);
   r.pump_i = c.pump_i.at(xi, inv_i, log_i);
+  r.sliding = c.sliding.at(xi, inv_i, log_i);
+  r.tilt = c.tilt.at(xi, inv_i, log_i);
   if (c.shared_gap) {
     r.squeeze_j = r.squeeze_i;
     r.shear_j = r.shear_i;
@@ -199,6 +236,108 @@ inline Resistance resistance(const ResistanceCoeffs &c, double heff)
 inline Resistance resistance(double ai, double aj, double heff, ResistanceSet set, PumpForm pump)
 {
   return resistance(resistance_coeffs(ai, aj, set, pump), heff);
+}
+
+/* ----------------------------------------------------------------------
+   Forces and torques of one pair.
+   n = (x_i - x_j)/r, vij = v_i - v_j (total velocities), wi, wj the spins;
+   drag = 6 pi eta and spin = 8 pi eta in force units. ftan_i is the
+   tangential part of the force on i.
+------------------------------------------------------------------------- */
+
+struct LubricationForces {
+  double fi[3], fj[3], ti[3], tj[3], ftan_i[3];
+};
+
+// the Jeffrey-Onishi pair resistance (two tangential modes)
+inline LubricationForces pair_forces_jo(const ResistanceCoeffs &c, const Resistance &r,
+                                        const double n[3], const double vij[3],
+                                        const double wi[3], const double wj[3], double drag)
+{
+  const double ai = c.ai, aj = c.aj, t = c.tilt_t, kappa = c.kappa;
+  const double vn = dot3(vij, n);
+  double wsum[3], wdiff[3];
+  for (int k = 0; k < 3; k++) {
+    wsum[k] = ai * wi[k] + aj * wj[k];
+    wdiff[k] = kappa * (ai * wi[k] - aj * wj[k]);
+  }
+  double wsum_x_n[3], wdiff_x_n[3];
+  cross3(wsum, n, wsum_x_n);
+  cross3(wdiff, n, wdiff_x_n);
+  // the modes' tractions: A = C_s s, B = C_e e
+  const double cs = drag * r.sliding, ce = drag * r.tilt;
+  const double fsq = -drag * r.squeeze_i * vn;
+  double A[3], B[3];
+  LubricationForces out;
+  for (int k = 0; k < 3; k++) {
+    const double vt = vij[k] - vn * n[k];
+    A[k] = cs * (vt - wsum_x_n[k]);
+    B[k] = ce * (t * vt - wdiff_x_n[k]);
+    out.ftan_i[k] = -(A[k] + t * B[k]);
+    out.fi[k] = fsq * n[k] + out.ftan_i[k];
+    out.fj[k] = -out.fi[k];
+  }
+  double n_x_A[3], n_x_B[3];
+  cross3(n, A, n_x_A);
+  cross3(n, B, n_x_B);
+  for (int k = 0; k < 3; k++) {
+    out.ti[k] = ai * (n_x_A[k] + kappa * n_x_B[k]);
+    out.tj[k] = aj * (n_x_A[k] - kappa * n_x_B[k]);
+  }
+  return out;
+}
+
+// The Seed law (shear on v_t only) and the StockPoly law (shear on the
+// relative surface velocity): a per-sphere shear force with its lever-arm
+// torque at the point of closest approach, and a pump torque on the
+// tangential part of omega_i - omega_j.
+inline LubricationForces pair_forces_pump(const ResistanceCoeffs &c, const Resistance &r,
+                                          bool surface_velocity, const double n[3],
+                                          const double vij[3], const double wi[3],
+                                          const double wj[3], double drag, double spin)
+{
+  const double ai = c.ai, aj = c.aj;
+  const double vn = dot3(vij, n);
+  double wsum_x_n[3] = {0.0, 0.0, 0.0};
+  if (surface_velocity) {
+    const double wsum[3] = {ai * wi[0] + aj * wj[0], ai * wi[1] + aj * wj[1], ai * wi[2] + aj * wj[2]};
+    cross3(wsum, n, wsum_x_n);
+  }
+  double wij[3];
+  for (int k = 0; k < 3; k++) wij[k] = wi[k] - wj[k];
+  const double wn = dot3(wij, n);
+  const double shear_i = -drag * r.shear_i, squeeze_i = -drag * r.squeeze_i * vn;
+  const double shear_j = drag * r.shear_j, squeeze_j = drag * r.squeeze_j * vn;
+  double ftan_j[3];
+  LubricationForces out;
+  for (int k = 0; k < 3; k++) {
+    const double vt = vij[k] - vn * n[k] - wsum_x_n[k];
+    out.ftan_i[k] = shear_i * vt;
+    ftan_j[k] = shear_j * vt;
+    out.fi[k] = squeeze_i * n[k] + out.ftan_i[k];
+    out.fj[k] = squeeze_j * n[k] + ftan_j[k];
+  }
+  // lever arms: -a_i n (on i), +a_j n (on j)
+  double ni_x_f[3], nj_x_f[3];
+  cross3(n, out.ftan_i, ni_x_f);
+  cross3(n, ftan_j, nj_x_f);
+  const double pump_i = -spin * ai * ai * ai * r.pump_i;
+  const double pump_j = spin * aj * aj * aj * r.pump_j;
+  for (int k = 0; k < 3; k++) {
+    const double wt = wij[k] - wn * n[k];
+    out.ti[k] = -ai * ni_x_f[k] + pump_i * wt;
+    out.tj[k] = aj * nj_x_f[k] + pump_j * wt;
+  }
+  return out;
+}
+
+inline LubricationForces pair_forces(ResistanceSet law, const ResistanceCoeffs &c,
+                                     const Resistance &r, const double n[3], const double vij[3],
+                                     const double wi[3], const double wj[3], double drag,
+                                     double spin)
+{
+  if (law == ResistanceSet::JeffreyOnishi) return pair_forces_jo(c, r, n, vij, wi, wj, drag);
+  return pair_forces_pump(c, r, law == ResistanceSet::StockPoly, n, vij, wi, wj, drag, spin);
 }
 
 }    // namespace LubeCLM

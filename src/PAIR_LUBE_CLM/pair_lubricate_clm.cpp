@@ -31,8 +31,8 @@ using MathConst::MY_PI;
 static constexpr double BIG = 1.0e300;
 static const char STYLE_NAME[] = "Pair style lubricate/clm";
 static const char STYLE_USAGE[] =
-    "pair_style lubricate/clm eta_f [hmin f] [hmax f] [pump kk|seed] [friction clm|lfdem] "
-    "[resistance jo|poly]";
+    "pair_style lubricate/clm eta_f [hmin f] [hmax f] [resistance jo|seed|poly] [pump kk|seed] "
+    "[friction clm|lfdem]";
 static const char COEFF_NAME[] = "Pair coeff lubricate/clm";
 static const char COEFF_USAGE[] = "pair_coeff I J kn kt mu F_CL";
 
@@ -207,11 +207,11 @@ void PairLubricateCLM::clear_virial_parts()
 void PairLubricateCLM::tally_part(VirialPart part, int i, int j, int nlocal, int newton_pair,
                                   const double f[3], const double del[3])
 {
-  double v[6];
+  double v[NVIRIAL];
   pair_virial(f, del, v);
   if (vflag_global) {
     const double w = global_virial_weight(i, j, nlocal, newton_pair);
-    for (int k = 0; k < 6; k++) virial_part[part][k] += w * v[k];
+    for (int k = 0; k < NVIRIAL; k++) virial_part[part][k] += w * v[k];
   }
   if (vflag_atom) {
     for (int k = 0; k < 6; k++) vatom_part[i][6 * part + k] += 0.5 * v[k];
@@ -265,6 +265,7 @@ void PairLubricateCLM::settings(int narg, char **arg)
   pump_form = PumpForm::KimKarrila;
   friction_rule = FrictionRule::CLM;
 
+  bool pump_given = false;
   int iarg = 1;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -280,6 +281,7 @@ void PairLubricateCLM::settings(int narg, char **arg)
     } else if (key == "hmax") {
       hmax_factor = number_arg(lmp, STYLE_NAME, "hmax", val, STYLE_USAGE);
     } else if (key == "pump") {
+      pump_given = true;
       if (val == "kk")
         pump_form = PumpForm::KimKarrila;
       else if (val == "seed")
@@ -296,13 +298,23 @@ void PairLubricateCLM::settings(int narg, char **arg)
     } else if (key == "resistance") {
       if (val == "jo")
         resistance_set = ResistanceSet::JeffreyOnishi;
+      else if (val == "seed")
+        resistance_set = ResistanceSet::Seed;
       else if (val == "poly")
         resistance_set = ResistanceSet::StockPoly;
       else
-        error->all(FLERR, "Pair style lubricate/clm: resistance must be jo or poly, not {}", val);
+        error->all(FLERR, "Pair style lubricate/clm: resistance must be jo, seed or poly, not {}",
+                   val);
     }
     iarg += 2;
   }
+  // the pump coefficient is a choice of the typeset law only: the pair
+  // resistance (jo) and stock's law (poly) fix their rotational resistances
+  if (pump_given && resistance_set != ResistanceSet::Seed)
+    error->all(FLERR,
+               "Pair style lubricate/clm: keyword pump applies to 'resistance seed' only (resistance "
+               "{} takes its rotational resistances from its own law)",
+               resistance_set == ResistanceSet::JeffreyOnishi ? "jo" : "poly");
 
   if (hmin_factor <= 0.0)
     error->all(FLERR, "Pair style lubricate/clm: hmin = {} must be > 0", hmin_factor);
@@ -457,7 +469,9 @@ void PairLubricateCLM::init_style()
    allows, for the lightest atoms and largest radii of each type pair:
    contact spring  dt > 0.2 sqrt(m/kn)        (~30 steps per period)
    lubrication     dt > m / (6 pi eta a_sq(h_min))  (half the two-body limit)
-   with m the reduced mass
+   with m the reduced mass, in LAMMPS units (force / mass = ftm2v acceleration);
+   the squeeze at h_min is the stiffest lubrication mode (the tangential
+   ones grow like ln(1/xi), not 1/xi)
 ------------------------------------------------------------------------- */
 
 void PairLubricateCLM::check_timestep()
@@ -473,7 +487,7 @@ void PairLubricateCLM::check_timestep()
     for (int j = i; j <= ntypes; j++) {
       if (!setflag[i][j] || minmass[i] >= BIG || minmass[j] >= BIG) continue;
       const double m = minmass[i] * minmass[j] / (minmass[i] + minmass[j]);
-      const double contact_dt = 0.2 * std::sqrt(m / kn[i][j]);
+      const double contact_dt = 0.2 * std::sqrt(m / (force->ftm2v * kn[i][j]));
       if (dt_now > contact_dt && comm->me == 0)
         error->warning(FLERR,
                        "Pair style lubricate/clm: timestep {} is above 0.2 sqrt(m/kn) = {} for "
@@ -482,7 +496,7 @@ void PairLubricateCLM::check_timestep()
       if (eta <= 0.0) continue;
       const PairGeometry g = geometry(maxrad[i], maxrad[j]);
       const double drag = drag_factor() * resistance(g.coeffs, g.hmin).squeeze_i;
-      const double lube_dt = m / drag;
+      const double lube_dt = m / (force->ftm2v * drag);
       if (dt_now > lube_dt && comm->me == 0)
         error->warning(FLERR,
                        "Pair style lubricate/clm: timestep {} is above m/(6 pi eta a_sq(h_min)) = "
@@ -679,16 +693,33 @@ double PairLubricateCLM::single(int i, int j, int itype, int jtype, double rsq,
   }
 
   if (eta > 0.0 && h < g.hmax) {
-    const double wij[3] = {omega[i][0] - omega[j][0], omega[i][1] - omega[j][1],
-                           omega[i][2] - omega[j][2]};
-    const LubricationForces l =
-        lubrication(sep, radi, radj, g, vij, wij, drag_factor(), spin_factor());
+    const LubricationForces l = lubrication_of_pair(sep, radi, radj, g, vij, omega[i], omega[j]);
     const double fn_lube = dot3(l.fi, del) * rinv;
     fforce += fn_lube * rinv;
     svector[FN_LUBE] = fn_lube;
     svector[FT_LUBE] = std::sqrt(dot3(l.ftan_i, l.ftan_i));
   }
   return energy;
+}
+
+/* ----------------------------------------------------------------------
+   the lubrication of one pair with the law chosen at run time (single())
+------------------------------------------------------------------------- */
+
+LubricationForces PairLubricateCLM::lubrication_of_pair(const Separation &sep, double radi,
+                                                        double radj, const PairGeometry &g,
+                                                        const double vij[3], const double wi[3],
+                                                        const double wj[3]) const
+{
+  const double drag = drag_factor(), spin = spin_factor();
+  switch (resistance_set) {
+    case ResistanceSet::Seed:
+      return lubrication<ResistanceSet::Seed>(sep, radi, radj, g, vij, wi, wj, drag, spin);
+    case ResistanceSet::StockPoly:
+      return lubrication<ResistanceSet::StockPoly>(sep, radi, radj, g, vij, wi, wj, drag, spin);
+    default:
+      return lubrication<ResistanceSet::JeffreyOnishi>(sep, radi, radj, g, vij, wi, wj, drag, spin);
+  }
 }
 
 /* ---------------------------------------------------------------------- */

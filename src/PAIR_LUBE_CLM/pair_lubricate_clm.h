@@ -63,9 +63,12 @@ class PairLubricateCLM : public Pair {
   // The pair virial split by origin, tallied by compute() on the steps where
   // LAMMPS asks for the virial (read by compute stress/clm):
   //   virial_part[part][0..5]     this rank's sum, components xx yy zz xy xz yz
+  //                               (r_x F_y for xy, as LAMMPS tallies it)
+  //   virial_part[part][6..8]     its antisymmetric part xy-yx, xz-zx, yz-zy
   //   vatom_part[i][6*part + k]   per owned and ghost atom (vflag_atom steps)
   enum VirialPart { FLUID, CONTACT_NORMAL, CONTACT_TANGENTIAL, NPARTS };
-  double virial_part[NPARTS][6];
+  static constexpr int NVIRIAL = 9;
+  double virial_part[NPARTS][NVIRIAL];
   double **vatom_part;
 
   LubeCLM::ContactCoeffs contact_coeffs(int itype, int jtype) const
@@ -133,7 +136,8 @@ class PairLubricateCLM : public Pair {
   void allocate();
   void clear_virial_parts();
   template <class Sink> void eval(int iifrom, int iito, Sink &sink);
-  template <bool TALLY, class Sink> void eval_pairs(int iifrom, int iito, Sink &sink);
+  template <bool TALLY, LubeCLM::ResistanceSet LAW, class Sink>
+  void eval_pairs(int iifrom, int iito, Sink &sink);
 
  public:
   // used by the sinks of eval(): a tally of one part of the virial, and
@@ -143,17 +147,19 @@ class PairLubricateCLM : public Pair {
                   const double del[3]);
 
  protected:
-  // lubrication of one pair: forces and torques on i and on j, and the
-  // tangential force on i (whose lever arm gives the torques)
-  struct LubricationForces {
-    double fi[3], fj[3], ti[3], tj[3], ftan_i[3];
-  };
   // 6 pi eta and 8 pi eta in force units (eta may change during a run: fix adapt)
   double drag_factor() const;
   double spin_factor() const;
-  LUBECLM_ALWAYS_INLINE LubricationForces lubrication(const LubeCLM::Separation &sep, double radi, double radj,
-                                       const PairGeometry &g, const double vij[3],
-                                       const double wij[3], double drag, double spin) const;
+  // lubrication of one pair: forces and torques on i and on j
+  template <LubeCLM::ResistanceSet LAW>
+  LUBECLM_ALWAYS_INLINE LubeCLM::LubricationForces
+  lubrication(const LubeCLM::Separation &sep, double radi, double radj, const PairGeometry &g,
+              const double vij[3], const double wi[3], const double wj[3], double drag,
+              double spin) const;
+  LubeCLM::LubricationForces lubrication_of_pair(const LubeCLM::Separation &sep, double radi,
+                                                 double radj, const PairGeometry &g,
+                                                 const double vij[3], const double wi[3],
+                                                 const double wj[3]) const;
   const double *history_of(int i, int j);
 };
 

@@ -51,9 +51,10 @@ struct ForceTorqueSink {
   }
 };
 
-// v = del (x) f as xx yy zz xy xz yz, and the weight of a pair in a rank's
-// global sum, as in Pair::ev_tally_xyz()
-inline void pair_virial(const double f[3], const double del[3], double v[6])
+// v = del (x) f as xx yy zz xy xz yz (as in Pair::ev_tally_xyz()), then its
+// antisymmetric part xy-yx xz-zx yz-zy (zero for central forces; summed over
+// pairs, minus the total pair torque)
+inline void pair_virial(const double f[3], const double del[3], double v[9])
 {
   v[0] = del[0] * f[0];
   v[1] = del[1] * f[1];
@@ -61,8 +62,12 @@ inline void pair_virial(const double f[3], const double del[3], double v[6])
   v[3] = del[0] * f[1];
   v[4] = del[0] * f[2];
   v[5] = del[1] * f[2];
+  v[6] = v[3] - del[1] * f[0];
+  v[7] = v[4] - del[2] * f[0];
+  v[8] = v[5] - del[2] * f[1];
 }
 
+// the weight of a pair in a rank's global sum, as in Pair::ev_tally_xyz()
 inline double global_virial_weight(int i, int j, int nlocal, int newton_pair)
 {
   if (newton_pair) return 1.0;
@@ -71,58 +76,21 @@ inline double global_virial_weight(int i, int j, int nlocal, int newton_pair)
 
 /* ----------------------------------------------------------------------
    lubrication of one pair (returned by value: no output pointers that the
-   compiler must assume to alias the atom arrays)
+   compiler must assume to alias the atom arrays); LAW is known at compile
+   time in the pair loop
 ------------------------------------------------------------------------- */
 
-LUBECLM_ALWAYS_INLINE PairLubricateCLM::LubricationForces
+template <LubeCLM::ResistanceSet LAW>
+LUBECLM_ALWAYS_INLINE LubeCLM::LubricationForces
 PairLubricateCLM::lubrication(const LubeCLM::Separation &sep, double radi, double radj,
-                              const PairGeometry &g, const double vij[3], const double wij[3],
-                              double drag, double spin) const
+                              const PairGeometry &g, const double vij[3], const double wi[3],
+                              const double wj[3], double drag, double spin) const
 {
   const double h = sep.r - radi - radj;
   const double heff = std::max(h, g.hmin);
   const LubeCLM::Resistance res = LubeCLM::resistance(g.coeffs, heff);
-
   const double n[3] = {sep.del[0] * sep.rinv, sep.del[1] * sep.rinv, sep.del[2] * sep.rinv};
-  const double vn = LubeCLM::dot3(vij, n);
-  const double wn = LubeCLM::dot3(wij, n);
-  LubricationForces out;
-
-  // on i; on j the same with the resistances of j (for the symmetric
-  // Jeffrey-Onishi set that is exactly minus the force on i)
-  const double shear_i = -drag * res.shear_i, squeeze_i = -drag * res.squeeze_i * vn;
-  double vt[3];
-  for (int k = 0; k < 3; k++) {
-    vt[k] = vij[k] - vn * n[k];
-    out.ftan_i[k] = shear_i * vt[k];
-    out.fi[k] = squeeze_i * n[k] + out.ftan_i[k];
-  }
-  // lever arm of the tangential force (at the surface, facing the partner)
-  double ni_x_f[3], nj_x_f[3];
-  LubeCLM::cross3(n, out.ftan_i, ni_x_f);
-  if (g.coeffs.shared_gap) {
-    // F_j = -F_i: n x F_j = -(n x F_i) exactly, no second cross product
-    for (int k = 0; k < 3; k++) {
-      out.fj[k] = -out.fi[k];
-      nj_x_f[k] = -ni_x_f[k];
-    }
-  } else {
-    const double shear_j = drag * res.shear_j, squeeze_j = drag * res.squeeze_j * vn;
-    double ftan_j[3];
-    for (int k = 0; k < 3; k++) {
-      ftan_j[k] = shear_j * vt[k];
-      out.fj[k] = squeeze_j * n[k] + ftan_j[k];
-    }
-    LubeCLM::cross3(n, ftan_j, nj_x_f);
-  }
-  const double pump_i = -spin * radi * radi * radi * res.pump_i;
-  const double pump_j = spin * radj * radj * radj * res.pump_j;
-  for (int k = 0; k < 3; k++) {
-    const double wt = wij[k] - wn * n[k];
-    out.ti[k] = -radi * ni_x_f[k] + pump_i * wt;
-    out.tj[k] = radj * nj_x_f[k] + pump_j * wt;
-  }
-  return out;
+  return LubeCLM::pair_forces(LAW, g.coeffs, res, n, vij, wi, wj, drag, spin);
 }
 
 /* ----------------------------------------------------------------------
@@ -132,13 +100,22 @@ PairLubricateCLM::lubrication(const LubeCLM::Separation &sep, double radi, doubl
 
 template <class Sink> void PairLubricateCLM::eval(int iifrom, int iito, Sink &sink)
 {
-  if (evflag)
-    eval_pairs<true>(iifrom, iito, sink);
-  else
-    eval_pairs<false>(iifrom, iito, sink);
+  using LubeCLM::ResistanceSet;
+  switch (resistance_set) {
+    case ResistanceSet::JeffreyOnishi:
+      return evflag ? eval_pairs<true, ResistanceSet::JeffreyOnishi>(iifrom, iito, sink)
+                    : eval_pairs<false, ResistanceSet::JeffreyOnishi>(iifrom, iito, sink);
+    case ResistanceSet::Seed:
+      return evflag ? eval_pairs<true, ResistanceSet::Seed>(iifrom, iito, sink)
+                    : eval_pairs<false, ResistanceSet::Seed>(iifrom, iito, sink);
+    case ResistanceSet::StockPoly:
+      return evflag ? eval_pairs<true, ResistanceSet::StockPoly>(iifrom, iito, sink)
+                    : eval_pairs<false, ResistanceSet::StockPoly>(iifrom, iito, sink);
+  }
 }
 
-template <bool TALLY, class Sink> void PairLubricateCLM::eval_pairs(int iifrom, int iito, Sink &sink)
+template <bool TALLY, LubeCLM::ResistanceSet LAW, class Sink>
+void PairLubricateCLM::eval_pairs(int iifrom, int iito, Sink &sink)
 {
   // the spring advances only on real steps, not while setup evaluates forces
   const auto mode = update->setupflag ? LubeCLM::HistoryMode::Hold : LubeCLM::HistoryMode::Advance;
@@ -149,7 +126,7 @@ template <bool TALLY, class Sink> void PairLubricateCLM::eval_pairs(int iifrom, 
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const bool lubricated = eta > 0.0;
-  const bool symmetric = resistance_set == LubeCLM::ResistanceSet::JeffreyOnishi;
+  constexpr bool symmetric = LAW != LubeCLM::ResistanceSet::StockPoly;
   const bool split_virial = TALLY && vflag_either;
   const bool energy = TALLY && eflag_either;
   const double drag = drag_factor(), spin = spin_factor();
@@ -264,8 +241,8 @@ template <bool TALLY, class Sink> void PairLubricateCLM::eval_pairs(int iifrom, 
       }
 
       if (lubricated && r - radsum < g.hmax) {
-        const double wij[3] = {wi[0] - omega[j].x, wi[1] - omega[j].y, wi[2] - omega[j].z};
-        const LubricationForces l = lubrication(sep, radi, radj, g, vij, wij, drag, spin);
+        const double wj[3] = {omega[j].x, omega[j].y, omega[j].z};
+        const LubeCLM::LubricationForces l = lubrication<LAW>(sep, radi, radj, g, vij, wi, wj, drag, spin);
         for (int k = 0; k < 3; k++) {
           fi[k] += l.fi[k];
           fj[k] += l.fj[k];

@@ -19,7 +19,7 @@
 
 using namespace LAMMPS_NS;
 
-static constexpr int NPART_VALUES = 6 * PairLubricateCLM::NPARTS;
+static constexpr int NPART_VALUES = PairLubricateCLM::NVIRIAL * PairLubricateCLM::NPARTS;
 
 /* ----------------------------------------------------------------------
    forces and torques into the thread's arrays (ThrOMP reduces them);
@@ -30,7 +30,7 @@ static constexpr int NPART_VALUES = 6 * PairLubricateCLM::NPARTS;
 struct PairLubricateCLMOMP::ThreadSink : ForceTorqueSink {
   PairLubricateCLMOMP *pair;
   ThrData *thr;
-  double *parts;    // NPARTS x 6 of this thread
+  double *parts;    // NPARTS x NVIRIAL of this thread
 
   void tally(int i, int j, int nlocal, int newton_pair, double evdwl, const double fp[3],
              const double del[3])
@@ -41,11 +41,11 @@ struct PairLubricateCLMOMP::ThreadSink : ForceTorqueSink {
   void part(VirialPart p, int i, int j, int nlocal, int newton_pair, const double fp[3],
             const double del[3])
   {
-    double v[6];
+    double v[NVIRIAL];
     pair_virial(fp, del, v);
     if (pair->vflag_global) {
       const double w = global_virial_weight(i, j, nlocal, newton_pair);
-      for (int k = 0; k < 6; k++) parts[6 * p + k] += w * v[k];
+      for (int k = 0; k < NVIRIAL; k++) parts[NVIRIAL * p + k] += w * v[k];
     }
     if (pair->vflag_atom) {
       double *vi = pair->vatom_part[i], *vj = pair->vatom_part[j];
@@ -120,7 +120,8 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
 
   for (int t = 0; t < nthreads; t++) {
     for (int p = 0; p < NPARTS; p++)
-      for (int k = 0; k < 6; k++) virial_part[p][k] += parts[t * NPART_VALUES + 6 * p + k];
+      for (int k = 0; k < NVIRIAL; k++)
+        virial_part[p][k] += parts[t * NPART_VALUES + NVIRIAL * p + k];
     if (deep[t]) overlap_seen = true;
   }
   warn_overlaps();
