@@ -65,7 +65,7 @@ set(LUBECLM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python 3 with numpy, scipy a
 # examples/<dir>/log.<date>.<name>.g++.<ranks> (tests/examples/compare_thermo.py: thermo
 # within one unit of the 5th printed digit). `make reference_logs` rewrites the logs.
 # (create_atoms random places atoms differently on 1 and 2 ranks: one reference each.)
-set(LUBECLM_REFERENCE_DATE 13Dec26)
+set(LUBECLM_REFERENCE_DATE 16Dec26)
 set(LUBECLM_EXAMPLES ${PROJECT_SOURCE_DIR}/examples)
 set(LUBECLM_REFERENCE_WRITERS)
 # lubeclm_example_test(name dir input copies lmp-args...): copies = ;-list of files

@@ -29,8 +29,10 @@ import msd_fit  # noqa: E402
 import vcorr_fit  # noqa: E402
 
 # shear_TAG.dat columns (after step, strain) and their short names
+# (spin = <omega_z>/gdot, eta_asym = the antisymmetric stress -(P_xy - P_yx)/(eta_f gdot);
+# max_overlap stays last)
 SERIES = ["eta_r", "eta_fluid", "eta_contact", "eta_cn", "eta_ct", "P", "Z_fl", "Z_fr", "f",
-          "A12_fl", "A12_fr", "max_overlap"]
+          "A12_fl", "A12_fr", "spin", "eta_asym", "max_overlap"]
 
 
 def block_average(values, blocks):
