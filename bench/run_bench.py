@@ -14,7 +14,7 @@ strain at the main example's parameters (gdot = 0.05, dt = 1e-4).
 
     bench/run_bench.py [--sizes 1000 5000 20000 100000] [--phis 0.55 0.58] [--repeats 3]
                        [--steps 2000] [--skin 0.1] [--lmp build/lmp] [--plugin build/lubricateclmplugin.so]
-                       [--csv bench/results.csv]
+                       [--styles stock clm clm/omp [clm/seed]] [--csv bench/results.csv]
 
 Packings are made once by examples/shear/in.packing and cached in bench/work/.
 """
@@ -72,12 +72,15 @@ def packing(args, n, phi):
 
 def pair_lines(style):
     """(commands before the box, pair commands) of a style"""
-    if style in ("clm", "clm/omp"):
-        name = "lubricate/clm" if style == "clm" else "lubricate/clm/omp"
+    if style in ("clm", "clm/omp", "clm/seed"):
+        name = "lubricate/clm/omp" if style == "clm/omp" else "lubricate/clm"
+        # clm/seed: the paper's typeset law (the default before the pair resistance with
+        # rotation), to measure what the rotational terms cost
+        law = " resistance seed" if style == "clm/seed" else ""
         # with the OPENMP package, the integrator and the neighbour build run
         # threaded too, as `-sf omp` would make them
         package = "package omp 2\nsuffix omp\n" if style == "clm/omp" else ""
-        return (package + "newton on\n", f"pair_style {name} {ETA} hmin {HMIN} hmax {HMAX}\n"
+        return (package + "newton on\n", f"pair_style {name} {ETA} hmin {HMIN} hmax {HMAX}{law}\n"
                 f"pair_coeff * * {KN} {KT} {MU} 0.0\n")
     lines = [f"pair_style hybrid/overlay gran/hooke/history {KN} {KT} 0.0 0.0 {MU} 0 "
              f"lubricate/poly {ETA} 1 0 1.0 1.1 1 0\n", "pair_coeff * * gran/hooke/history\n"]
@@ -126,7 +129,8 @@ def main():
                    help="timed steps = min(--steps, max(200, this / N)): seconds per run")
     p.add_argument("--warmup", type=int, default=100)
     p.add_argument("--skin", type=float, default=SKIN, help="neighbour skin (both styles)")
-    p.add_argument("--styles", nargs="+", default=["stock", "clm", "clm/omp"])
+    p.add_argument("--styles", nargs="+", default=["stock", "clm", "clm/omp"],
+                   help="stock, clm, clm/omp, clm/seed (the typeset law)")
     p.add_argument("--lmp", default=os.path.join(TOP, "build", "lmp"))
     p.add_argument("--plugin", default=os.path.join(TOP, "build", "lubricateclmplugin.so"))
     p.add_argument("--csv", default=os.path.join(HERE, "results.csv"))
