@@ -1,12 +1,27 @@
 # lubricate/clm: a LAMMPS plugin for dense non-Brownian suspensions (Ness & Sun model).
 #
-# One configure + build produces, in the build folder:
+# SPDX-License-Identifier: GPL-2.0-only
+#
+# Two ways to build (README, "Use with your own LAMMPS"):
+#
+# superbuild (the default): one configure + build produces, in the build folder,
 #   lmp                       LAMMPS (pinned version, MPI, shared library, RPATH to its own lib)
 #   liblammps.so
 #   lubricateclmplugin.so     the plugin, loaded with `plugin load` or LAMMPS_PLUGIN_PATH
+#   lubeclm-model             the constitutive-model tool
 # and the test programs (ctest).
+#
+# plugin only (-DLUBECLM_PLUGIN_ONLY=ON): the plugin (and lubeclm-model when GSL is found)
+# against a LAMMPS the user has installed (cmake --install of LAMMPS's own cmake folder, found
+# through LAMMPS_DIR or CMAKE_PREFIX_PATH) and the source tree of the same version
+# (LAMMPS_SOURCE_DIR): cmake/lammps_installed.cmake.
+#
+# `cmake --install` puts the project's files under the prefix (see "Install rules" below).
 cmake_minimum_required(VERSION 3.16)
-project(lubricate_clm VERSION 0.1.0 LANGUAGES C CXX)
+# the one version number of the project (VERSION file): lubeclm-model --version, plugin load
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/VERSION" LUBECLM_VERSION LIMIT_COUNT 1)
+project(lubricate_clm VERSION ${LUBECLM_VERSION} LANGUAGES C CXX)
+include(GNUInstallDirs)
 
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
   message(FATAL_ERROR "Build out of source: cmake -S . -B build")
@@ -26,7 +41,11 @@ endif()
 
 set(LUBECLM_LAMMPS_BUILD_DIR "" CACHE PATH
     "Build folder of this project whose LAMMPS to use, building only the plugin and tests (sanitizer build)")
-if(LUBECLM_LAMMPS_BUILD_DIR)
+option(LUBECLM_PLUGIN_ONLY
+       "Build only the plugin (and lubeclm-model) against an installed LAMMPS and its source tree" OFF)
+if(LUBECLM_PLUGIN_ONLY)
+  include(cmake/lammps_installed.cmake)
+elseif(LUBECLM_LAMMPS_BUILD_DIR)
   include(cmake/lammps_from_build.cmake)
 else()
 # ---------------------------------------------------------------------------------------------
@@ -96,7 +115,8 @@ foreach(_pkg ${LUBECLM_LAMMPS_PACKAGES} EXTRA-FIX EXTRA-COMPUTE KSPACE OPENMP)
   endif()
 endforeach()
 set(CMAKE_BUILD_RPATH_USE_ORIGIN OFF)
-set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/lib" CACHE STRING "")
+# installed lmp finds the installed liblammps.so relative to itself, whatever --prefix is given
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # LAMMPS writes lmp and liblammps.so to CMAKE_BINARY_DIR, i.e. our top build folder
 add_subdirectory(${LAMMPS_SOURCE_DIR}/cmake lammps)
 endif()
@@ -105,10 +125,51 @@ include(cmake/lammps_version.cmake)
 
 # ---------------------------------------------------------------------------------------------
 add_subdirectory(src/PAIR_LUBE_CLM)
-# the paper's constitutive model: library + lubeclm-model tool (no LAMMPS dependency)
-add_subdirectory(src/CLM_MODEL)
+# the paper's constitutive model: library + lubeclm-model tool (no LAMMPS dependency); the
+# plugin-only build makes it only when GSL is there
+if(LUBECLM_PLUGIN_ONLY)
+  find_package(GSL)
+  if(NOT GSL_FOUND)
+    message(STATUS "GSL not found: lubeclm-model is not built (Debian: libgsl-dev)")
+  endif()
+endif()
+set(LUBECLM_WITH_MODEL ON)
+if(LUBECLM_PLUGIN_ONLY AND NOT GSL_FOUND)
+  set(LUBECLM_WITH_MODEL OFF)
+endif()
+if(LUBECLM_WITH_MODEL)
+  add_subdirectory(src/CLM_MODEL)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# ---------------------------------------------------------------------------------------------
+# Install rules (component lubricate-clm; the superbuild's `cmake --install` also installs its
+# LAMMPS: bin/lmp, lib/liblammps.so, with an RPATH relative to the prefix):
+#   lib/lubricate-clm/lubricateclmplugin.so     export LAMMPS_PLUGIN_PATH=<prefix>/lib/lubricate-clm
+#   bin/lubeclm-model
+#   share/lubricate-clm/potentials/             export LAMMPS_POTENTIALS=<prefix>/share/lubricate-clm/potentials
+#   share/lubricate-clm/examples/
+#   share/doc/lubricate-clm/                    README.md, CHANGELOG.md, LICENSE, the .rst pages
+set(LUBECLM_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/lubricate-clm" CACHE STRING
+    "Folder (relative to the prefix) of the installed plugin: the one LAMMPS_PLUGIN_PATH names")
+set(LUBECLM_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/lubricate-clm")
+set(LUBECLM_DOC_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/doc/lubricate-clm")
+install(TARGETS lubricateclmplugin LIBRARY DESTINATION ${LUBECLM_PLUGIN_INSTALL_DIR}
+        COMPONENT lubricate-clm)
+if(TARGET lubeclm-model)
+  install(TARGETS lubeclm-model RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT lubricate-clm)
+endif()
+install(DIRECTORY potentials/ DESTINATION ${LUBECLM_DATA_INSTALL_DIR}/potentials
+        COMPONENT lubricate-clm)
+# the examples as in the repository (no outputs of runs made in the source folder)
+install(DIRECTORY examples/ DESTINATION ${LUBECLM_DATA_INSTALL_DIR}/examples COMPONENT lubricate-clm
+        PATTERN ".gitignore" EXCLUDE PATTERN "__pycache__" EXCLUDE PATTERN "log.lammps" EXCLUDE
+        PATTERN "*.dump" EXCLUDE PATTERN "restart.*" EXCLUDE PATTERN "data.*" EXCLUDE
+        PATTERN "*_phi*.dat" EXCLUDE)
+install(DIRECTORY doc/ DESTINATION ${LUBECLM_DOC_INSTALL_DIR} COMPONENT lubricate-clm)
+install(FILES README.md CHANGELOG.md LICENSE DESTINATION ${LUBECLM_DOC_INSTALL_DIR}
+        COMPONENT lubricate-clm)

@@ -45,6 +45,7 @@ lubeclm_lammps_test(vcorr 2 test_vcorr.cpp)
 lubeclm_lammps_test(stress_control 2 test_stress_control.cpp)
 lubeclm_lammps_test(parameter_file 1 test_parameter_file.cpp)
 lubeclm_lammps_test(decomposition 4 test_decomposition.cpp)
+lubeclm_lammps_test(write_data 1 test_write_data.cpp)
 
 add_subdirectory(model)
 

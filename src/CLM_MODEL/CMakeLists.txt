@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # The constitutive model of Ness & Sun as a library (no LAMMPS dependency) and the
 # command-line tool lubeclm-model. Included by the top-level build with
 # add_subdirectory(src/CLM_MODEL), or configured on its own for development:
@@ -6,7 +7,8 @@
 cmake_minimum_required(VERSION 3.16)
 
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
-  project(lubeclm_model VERSION 0.1.0 LANGUAGES CXX)
+  file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/../../VERSION" LUBECLM_VERSION LIMIT_COUNT 1)
+  project(lubeclm_model VERSION ${LUBECLM_VERSION} LANGUAGES CXX)
   set(CMAKE_CXX_STANDARD 17)
   set(CMAKE_CXX_STANDARD_REQUIRED ON)
   if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -39,6 +41,8 @@ set_target_properties(lubeclm_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_executable(lubeclm-model lubeclm_model_main.cpp)
 target_link_libraries(lubeclm-model PRIVATE lubeclm_model)
 target_compile_options(lubeclm-model PRIVATE -Wall -Wextra)
+# the project's version (VERSION file), printed by lubeclm-model --version
+target_compile_definitions(lubeclm-model PRIVATE LUBECLM_VERSION="${LUBECLM_VERSION}")
 set_target_properties(lubeclm-model PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 if(LUBECLM_MODEL_STANDALONE)

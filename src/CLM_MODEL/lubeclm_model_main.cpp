@@ -22,6 +22,7 @@ namespace {
 using namespace lubeclm;
 
 const char* const usage_text = R"(usage: lubeclm-model COMMAND [options]
+       lubeclm-model --version
 
 commands:
   flow     flow curves of one or more volume fractions
@@ -281,6 +282,10 @@ int main(int argc, char** argv) {
     if (command == "regime") return run_regime(argc, argv);
     if (command == "fit") return run_fit(argc, argv);
     if (command == "params") return run_params(argc, argv);
+    if (command == "--version" || command == "version") {
+      std::cout << "lubeclm-model " << LUBECLM_VERSION << " (lubricate/clm)\n";
+      return 0;
+    }
     if (command == "--help" || command == "-h" || command == "help") {
       std::cout << usage_text;
       return 0;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # The plugin: kernels (header-only, no LAMMPS dependency) and the LAMMPS styles.
 add_library(lubeclm_kernels INTERFACE)
 target_include_directories(lubeclm_kernels INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -38,7 +39,8 @@ endif()
 separate_arguments(lubeclm_arch UNIX_COMMAND "${LUBECLM_ARCH_FLAGS}")
 target_compile_options(lubricateclmplugin PRIVATE ${lubeclm_arch})
 message(STATUS "lubricate/clm plugin instruction set: ${LUBECLM_ARCH_FLAGS}")
-target_compile_definitions(lubricateclmplugin PRIVATE LAMMPS_VERSION_NUMBER=${LAMMPS_VERSION_NUMBER})
+target_compile_definitions(lubricateclmplugin PRIVATE LAMMPS_VERSION_NUMBER=${LAMMPS_VERSION_NUMBER}
+  LUBECLM_VERSION="${LUBECLM_VERSION}")
 
 # the /omp style builds on LAMMPS's OPENMP package (ThrOMP, FixOMP). A LAMMPS without that
 # package (the compatibility build of scripts/compat.sh) gets no /omp style: its source is

@@ -1,6 +1,6 @@
 /* ----------------------------------------------------------------------
    lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-   GPL-2.0, like LAMMPS.
+   SPDX-License-Identifier: GPL-2.0-only
 
    Timing within a step n -> n+1 (velocity Verlet):
      initial_integrate  x(n+1) = x(n) + dt v(n+1/2)
@@ -15,6 +15,7 @@
 ------------------------------------------------------------------------- */
 
 #include "fix_deform_stress_clm.h"
+#include "input_args.h"
 
 #include "comm.h"
 #include "compute.h"
@@ -67,8 +68,12 @@ FixDeformStressCLM::FixDeformStressCLM(LAMMPS *lmp, int narg, char **arg,
     stress(nullptr)
 {
   if (narg < 4) error->all(FLERR, "Illegal fix deform/stress/clm command: missing target sigma_xy");
+  static const char NAME[] = "Fix deform/stress/clm";
+  static const char USAGE[] =
+      "fix ID group deform/stress/clm sigma_xy rate gdot0 [gain k] [average gamma_a] "
+      "[kinetic yes|no] [rate/min g] [rate/max g]";
   LubeCLM::StressControlSettings s{};
-  s.target = utils::numeric(FLERR, arg[3], false, lmp);
+  s.target = LubeCLM::number_arg(lmp, NAME, "sigma_xy (the first argument)", arg[3], USAGE);
   if (s.target == 0.0 || !std::isfinite(s.target))
     error->all(FLERR, "Fix deform/stress/clm: target sigma_xy = {} must be nonzero", arg[3]);
   s.gain = 20.0;
@@ -84,13 +89,13 @@ FixDeformStressCLM::FixDeformStressCLM(LAMMPS *lmp, int narg, char **arg,
       error->all(FLERR, "Illegal fix deform/stress/clm command: keyword {} needs a value", key);
     const char *value = arg[iarg + 1];
     auto positive = [&](const char *what) {
-      const double v = utils::numeric(FLERR, value, false, lmp);
+      const double v = LubeCLM::number_arg(lmp, NAME, what, value, USAGE);
       if (!(v > 0.0) || !std::isfinite(v))
         error->all(FLERR, "Fix deform/stress/clm: {} = {} must be > 0", what, value);
       return v;
     };
     if (key == "rate") {
-      rate0 = utils::numeric(FLERR, value, false, lmp);
+      rate0 = LubeCLM::number_arg(lmp, NAME, "rate", value, USAGE);
       if (rate0 == 0.0 || !std::isfinite(rate0) || std::signbit(rate0) != std::signbit(s.target))
         error->all(FLERR,
                    "Fix deform/stress/clm: rate = {} must be nonzero with the sign of sigma_xy",
@@ -104,7 +109,14 @@ FixDeformStressCLM::FixDeformStressCLM(LAMMPS *lmp, int narg, char **arg,
     } else if (key == "rate/max") {
       s.rate_max = positive("rate/max");
     } else if (key == "kinetic") {
-      kinetic = utils::logical(FLERR, value, false, lmp) != 0;
+      const std::string word = value;
+      if (word == "yes" || word == "on" || word == "true" || word == "1")
+        kinetic = true;
+      else if (word == "no" || word == "off" || word == "false" || word == "0")
+        kinetic = false;
+      else
+        error->all(FLERR, "Fix deform/stress/clm: kinetic must be yes or no, got '{}' (usage: {})",
+                   word, USAGE);
     } else {
       error->all(FLERR, "Unknown fix deform/stress/clm keyword: {}", key);
     }

@@ -1,12 +1,13 @@
 /* ----------------------------------------------------------------------
    lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-   GPL-2.0, like LAMMPS.
+   SPDX-License-Identifier: GPL-2.0-only
 
    Registers the package's styles with LAMMPS (`plugin load`, or
    automatically from a folder in LAMMPS_PLUGIN_PATH).
 ------------------------------------------------------------------------- */
 
 #include "lammpsplugin.h"
+#include "utils.h"
 #include "version.h"
 
 #include "compute_contacts_clm.h"
@@ -35,6 +36,9 @@ template <class T, class Base> static Base *style_creator(LAMMPS *lmp, int argc,
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
   auto register_plugin = (lammpsplugin_regfunc) regfunc;
+  // the project's version (VERSION file) and the LAMMPS it was compiled against
+  utils::logmesg(static_cast<LAMMPS *>(lmp), "lubricate/clm {} (compiled for LAMMPS {})\n",
+                 LUBECLM_VERSION, LAMMPS_VERSION);
   lammpsplugin_t plugin;
   plugin.version = LAMMPS_VERSION;
   plugin.author = "lubricate/clm developers";

@@ -1,6 +1,6 @@
 /* ----------------------------------------------------------------------
    lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-   GPL-2.0, like LAMMPS.
+   SPDX-License-Identifier: GPL-2.0-only
 ------------------------------------------------------------------------- */
 
 #include "pair_lubricate_clm.h"
@@ -9,6 +9,7 @@
 #include "input_args.h"
 
 #include "atom.h"
+#include "citeme.h"
 #include "comm.h"
 #include "error.h"
 #include "fix_neigh_history.h"
@@ -36,6 +37,28 @@ static const char STYLE_USAGE[] =
 static const char COEFF_NAME[] = "Pair coeff lubricate/clm";
 static const char COEFF_USAGE[] = "pair_coeff I J kn kt mu F_CL";
 
+static const char cite_ness_sun[] =
+    "pair lubricate/clm: Critical Load Model of dense suspensions\n\n"
+    "@Article{Ness16,\n"
+    " author =  {C. Ness and J. Sun},\n"
+    " title =   {Shear thickening regimes of dense non-{B}rownian suspensions},\n"
+    " journal = {Soft Matter},\n"
+    " year =    2016,\n"
+    " volume =  12,\n"
+    " pages =   {914--924}\n"
+    "}\n\n";
+static const char cite_jeffrey_onishi[] =
+    "pair lubricate/clm: lubrication resistances of unequal spheres\n\n"
+    "@Article{Jeffrey84,\n"
+    " author =  {D. J. Jeffrey and Y. Onishi},\n"
+    " title =   {Calculation of the resistance and mobility functions for two unequal rigid\n"
+    "            spheres in low-{R}eynolds-number flow},\n"
+    " journal = {J.~Fluid Mech.},\n"
+    " year =    1984,\n"
+    " volume =  139,\n"
+    " pages =   {261--290}\n"
+    "}\n\n";
+
 /* ---------------------------------------------------------------------- */
 
 PairLubricateCLM::PairLubricateCLM(LAMMPS *lmp) :
@@ -43,9 +66,14 @@ PairLubricateCLM::PairLubricateCLM(LAMMPS *lmp) :
     resistance_set(ResistanceSet::JeffreyOnishi), pump_form(PumpForm::KimKarrila),
     friction_rule(FrictionRule::CLM), kn(nullptr), kt(nullptr), mu(nullptr), fcl(nullptr),
     atom_ntypes(0), dt(0.0), nmax_part(0), maxrad(nullptr), fix_history(nullptr), history_newton(-1), neighprev(0), overlap_seen(false),
-    overlap_warned(false)
+    overlap_warned(false), stable_dt_contact(0.0), stable_dt_lube(0.0)
 {
+  if (lmp->citeme) {
+    lmp->citeme->add(cite_ness_sun);
+    lmp->citeme->add(cite_jeffrey_onishi);
+  }
   single_enable = 1;
+  writedata = 1;    // write_data / write_coeff write the coefficients
   no_virial_fdotr_compute = 1;    // forces depend on history and velocities
   centroidstressflag = CENTROID_SAME;
   finitecutflag = 1;
@@ -429,6 +457,7 @@ void PairLubricateCLM::init_style()
 
   overlap_seen = overlap_warned = false;
   check_timestep();
+  print_settings(law_name());
 
   // size neighbour lists reach radsum + skin: the skin must cover the lubrication range
   if (eta > 0.0) {
@@ -469,11 +498,13 @@ void PairLubricateCLM::check_timestep()
   MPI_Allreduce(local.data(), minmass.data(), ntypes + 1, MPI_DOUBLE, MPI_MIN, world);
 
   const double dt_now = update->dt;
+  stable_dt_contact = stable_dt_lube = BIG;
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
       if (!setflag[i][j] || minmass[i] >= BIG || minmass[j] >= BIG) continue;
       const double m = minmass[i] * minmass[j] / (minmass[i] + minmass[j]);
       const double contact_dt = 0.2 * std::sqrt(m / kn[i][j]);
+      stable_dt_contact = MIN(stable_dt_contact, contact_dt);
       if (dt_now > contact_dt && comm->me == 0)
         error->warning(FLERR,
                        "Pair style lubricate/clm: timestep {} is above 0.2 sqrt(m/kn) = {} for "
@@ -483,6 +514,7 @@ void PairLubricateCLM::check_timestep()
       const PairGeometry g = geometry(maxrad[i], maxrad[j]);
       const double drag = drag_factor() * resistance(g.coeffs, g.hmin).squeeze_i;
       const double lube_dt = m / drag;
+      stable_dt_lube = MIN(stable_dt_lube, lube_dt);
       if (dt_now > lube_dt && comm->me == 0)
         error->warning(FLERR,
                        "Pair style lubricate/clm: timestep {} is above m/(6 pi eta a_sq(h_min)) = "
@@ -599,6 +631,64 @@ void PairLubricateCLM::read_restart(FILE *fp)
         fcl[i][j] = c[3];
       }
     }
+}
+
+/* ----------------------------------------------------------------------
+   proc 0 writes the coefficients to a data file (write_data; with more than
+   one type only 'pair ij' keeps them all: there is no mixing rule), and
+   write_coeff: full precision, so that a run from the file is bit-identical
+------------------------------------------------------------------------- */
+
+void PairLubricateCLM::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    utils::print(fp, "{} {} {} {} {}\n", i, kn[i][i], kt[i][i], mu[i][i], fcl[i][i]);
+}
+
+void PairLubricateCLM::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      utils::print(fp, "{} {} {} {} {} {}\n", i, j, kn[i][j], kt[i][j], mu[i][j], fcl[i][j]);
+}
+
+/* ----------------------------------------------------------------------
+   one paragraph at init: the law, the gap range, the friction rule and
+   the timestep against the stability estimates of check_timestep()
+------------------------------------------------------------------------- */
+
+const char *PairLubricateCLM::law_name() const
+{
+  if (resistance_set == ResistanceSet::StockPoly) return "poly";
+  if (pump_form == PumpForm::Seed) return "seed";
+  return "jo";
+}
+
+void PairLubricateCLM::print_settings(const std::string &law)
+{
+  if (comm->me != 0) return;
+  std::string text = fmt::format(
+      "pair lubricate/clm: lubrication law {}, eta_f = {}, gap floor hmin = {} d_ij, cut-off "
+      "hmax = {} d_ij; friction {} ({}); timestep {}",
+      law, eta, hmin_factor, hmax_factor, friction_rule == FrictionRule::CLM ? "clm" : "lfdem",
+      friction_rule == FrictionRule::CLM ? "Coulomb limit mu |F_n| above F_CL"
+                                         : "Coulomb limit mu (|F_n| - F_CL) above F_CL",
+      update->dt);
+  if (stable_dt_contact < BIG) text += fmt::format(", limits 0.2 sqrt(m/kn) = {:.4g}", stable_dt_contact);
+  if (eta > 0.0 && stable_dt_lube < BIG)
+    text += fmt::format(" and m/(6 pi eta a_sq(h_min)) = {:.4g}", stable_dt_lube);
+  if (text == last_summary) return;
+  last_summary = text;
+  // one paragraph, wrapped at 80 columns
+  std::string wrapped, line;
+  for (const auto &word : utils::split_words(text)) {
+    if (!line.empty() && line.size() + 1 + word.size() > 80) {
+      wrapped += line + "\n";
+      line = "  ";
+    }
+    line += (line.empty() || line == "  " ? "" : " ") + word;
+  }
+  utils::logmesg(lmp, wrapped + line + "\n");
 }
 
 /* ---------------------------------------------------------------------- */

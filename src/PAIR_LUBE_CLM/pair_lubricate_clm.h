@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-   GPL-2.0, like LAMMPS.
+   SPDX-License-Identifier: GPL-2.0-only
 
    pair_style lubricate/clm: pairwise near-field lubrication between
    polydisperse spheres plus Hookean contacts with Critical Load Model
@@ -43,6 +43,8 @@ class PairLubricateCLM : public Pair {
   void read_restart(FILE *) override;
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
   void reset_dt() override;
   double single(int, int, int, int, double, double, double, double &) override;
   void *extract(const char *, int &) override;
@@ -119,6 +121,11 @@ class PairLubricateCLM : public Pair {
   static constexpr double OVERLAP_WARN = 0.1;
   void check_timestep();
   void warn_overlaps();
+  // init-time summary of the settings in the log (printed when it changes)
+  double stable_dt_contact, stable_dt_lube;    // smallest limits of check_timestep()
+  std::string last_summary;
+  const char *law_name() const;
+  void print_settings(const std::string &law);
 
   // what the pair loop reads of a partner besides omega, in one cache line
   // instead of five arrays; refilled from atom->x, v, radius, type each step

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # The analysis scripts of examples/analysis recover known parameters from
 # synthetic files in the formats that fix ave/time writes.
-#   usage: test_analysis_scripts.py <examples/analysis folder>
+#   usage: test_fit_scripts.py <examples/analysis folder>
 
 import os
 import re

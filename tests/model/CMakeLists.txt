@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # Tests of the constitutive model library and of the lubeclm-model tool (ctest names model.*).
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -16,5 +17,6 @@ target_compile_options(test_model PRIVATE -Wall -Wextra)
 add_dependencies(test_model lubeclm-model)
 target_compile_definitions(test_model PRIVATE
   LUBECLM_MODEL_TOOL="$<TARGET_FILE:lubeclm-model>"
+  LUBECLM_VERSION="${LUBECLM_VERSION}"
   LUBECLM_MODEL_EXAMPLE_PARAMS="${CMAKE_CURRENT_SOURCE_DIR}/../../examples/model/ness_sun_2016.params")
 gtest_discover_tests(test_model TEST_PREFIX "model." DISCOVERY_TIMEOUT 60)

@@ -107,3 +107,9 @@ TEST(Cli, BadInputGivesClearErrors) {
 }
 
 }  // namespace
+
+TEST(Cli, VersionIsTheProjectVersion) {
+  const ToolRun run = run_tool("--version");
+  EXPECT_EQ(run.status, 0);
+  EXPECT_EQ(run.first_line(), std::string("lubeclm-model ") + LUBECLM_VERSION + " (lubricate/clm)");
+}
