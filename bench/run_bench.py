@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
 """Benchmark pair_style lubricate/clm against the closest stock LAMMPS setup, in one run.
 
 For each packing size N and volume fraction phi, the same sheared bidisperse packing is

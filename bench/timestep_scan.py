@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
 """Largest stable timestep of examples/shear/in.shear_phi0.55 (its parameters).
 
 Runs the example at each dt for the same strain and reports, per dt: whether the run

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # LAMMPS taken from an existing build folder of this project (LUBECLM_LAMMPS_BUILD_DIR) instead
 # of being configured and compiled again: only the plugin and the tests are built here. This is
 # how the sanitizer build (scripts/sanitize.sh) instruments our code alone, against the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # LAMMPS has no version macro: sets LAMMPS_VERSION_NUMBER = yyyymmdd from its version.h ("4 Jul 2026"),
 # for the few API differences between the supported versions (README, "LAMMPS versions")
 file(STRINGS ${LAMMPS_SOURCE_DIR}/src/version.h _lammps_version REGEX "define LAMMPS_VERSION ")

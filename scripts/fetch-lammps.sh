@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only
 # Fetch the pinned LAMMPS source (Debian source package) into a cache outside the repository,
 # verify it by sha256 and unpack it. Prints the unpacked source directory on the last line.
 #

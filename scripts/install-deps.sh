@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only
 # Install the Debian packages the build, the tests and the analysis scripts need.
 # Non-interactive and idempotent: nothing is done when every package is present.
 set -euo pipefail
 
+# (every program the scripts call comes from one of these, a dependency of one, or an Essential
+# package: tests/packaging/check_script_tools.py checks it)
 packages=(
-  build-essential cmake ccache xz-utils ca-certificates
+  build-essential cmake ccache xz-utils ca-certificates mawk
   libopenmpi-dev openmpi-bin libfftw3-dev
   googletest libgtest-dev libgmock-dev
   libgsl-dev
   python3 python3-numpy python3-scipy python3-matplotlib
+  valgrind
 )
 
 missing=()

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only
 # valgrind memcheck of a short sheared run through every style of the plugin
 # (tests/sanitize/in.memcheck: 120 spheres, 300 steps, a box flip, restart), with build/lmp.
 # Fails on any invalid read or write, use of an uninitialised value or definite leak; Open MPI's

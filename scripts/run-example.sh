@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only
 # Build everything (scripts/build.sh) and run the main example on 2 MPI ranks.
 set -euo pipefail
 cd "$(dirname "$0")/.."

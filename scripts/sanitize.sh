@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only
 # AddressSanitizer + UndefinedBehaviorSanitizer run of our code (doc/robustness.rst).
 #
 # The plugin, the constitutive-model library and all test programs are built instrumented in

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only
 # Build everything (scripts/build.sh) and run the whole test suite, then the robustness steps
 # (doc/robustness.rst): the sanitizer build and its run (scripts/sanitize.sh), valgrind
 # memcheck of a short run (scripts/memcheck.sh), and the suite against LAMMPS 4 Jul 2026

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only
 # Test suite: kernel unit tests (no LAMMPS) and tests of the plugin inside the
 # real LAMMPS built by this project, through its C library interface.
 find_package(GTest REQUIRED)
@@ -119,6 +120,35 @@ add_test(NAME analysis_fit_scripts
 add_test(NAME analysis_flowcurve_scripts
          COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_flowcurve_scripts.py
                  ${PROJECT_SOURCE_DIR}/examples/flowcurve)
+
+# cmake --install into a temporary prefix: the documented layout, and the installed example
+# run from there with LAMMPS_PLUGIN_PATH, then continued from its restart file
+set(_install_model_flag)
+if(TARGET lubeclm-model)
+  set(_install_model_flag --model)
+endif()
+add_test(NAME install_layout
+         COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.py
+                 --build ${PROJECT_BINARY_DIR} --prefix ${CMAKE_CURRENT_BINARY_DIR}/install_prefix
+                 --lmp $<TARGET_FILE:lmp> --mpiexec ${MPIEXEC_EXECUTABLE}
+                 --source ${PROJECT_SOURCE_DIR} ${_install_model_flag})
+set_tests_properties(install_layout PROPERTIES ENVIRONMENT "${LUBECLM_MPI_ENV}" PROCESSORS 2)
+
+# the documentation's error tables list only messages the code (or LAMMPS) prints
+add_test(NAME packaging_error_tables
+         COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_error_tables.py
+                 ${PROJECT_SOURCE_DIR} ${LAMMPS_SOURCE_DIR})
+
+# every source file has its SPDX line; install-deps.sh installs every program the scripts call
+add_test(NAME packaging_spdx
+         COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_spdx.py
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME packaging_python_scripts
+         COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_python_scripts.py
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME packaging_script_tools
+         COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_script_tools.py
+                 ${PROJECT_SOURCE_DIR})
 
 # the long run above jamming (tests/long/long_run.py), short: phi = 0.60, friction on, 20000
 # steps, finite, largest overlap below the pair style's warning threshold 0.1 d_ij

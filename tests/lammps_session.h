@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 /* A LAMMPS instance driven through the C library interface, with the
    lubricate/clm plugin loaded: the tests talk to the real LAMMPS. */
 #ifndef LUBECLM_TESTS_LAMMPS_SESSION_H

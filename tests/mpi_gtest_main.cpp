@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // gtest main for tests that run under mpirun: MPI is initialised once for all
 // LAMMPS instances; only rank 0 prints; the verdict is agreed across ranks.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Spheres at reproducible random positions with IDs that do not depend on
 // the number of MPI ranks: create_atoms random numbers the atoms rank by
 // rank, so runs on 1 and 2 ranks would give the same position different IDs

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // compute stress/clm and compute contacts/clm: sums against LAMMPS's own
 // pair pressure on a sheared dense packing (1 and 2 ranks, newton on and
 // off), and exact values for hand-built three-sphere configurations.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Domain decomposition, run under mpirun -np 4 (oversubscribed on small machines):
 // 1, 2, 3 and 4 ranks, with processors grids that split the sheared (y) direction, give the
 // same sheared run (thermo and per-atom state) to round-off over 1000 steps; a box flip of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Every documented error of pair lubricate/clm, triggered as a user would,
 // with a check of the message (doc/pair_lubricate_clm.rst, "Errors").
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Invariants of the full model (lubrication + CLM contacts) on a dense
 // sheared packing, run under mpirun -np 2:
 //   Newton's third law, newton on == off, 1 rank == 2 ranks, and

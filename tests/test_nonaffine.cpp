@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // fix nonaffine/clm, run under mpirun -np 2: motions that are affine
 // (rigid translation, pure shear, shear plus a uniform drift across the
 // sheared boundary) give zero non-affine displacement; a known velocity

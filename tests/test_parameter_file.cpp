@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // pair_coeff I J file set [keyword value ...]: the named parameter sets of
 // potentials/ness_sun_2016.clm give the same run as the numeric form with the
 // values written out here, bit for bit; keywords override single values; the

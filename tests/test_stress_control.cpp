@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // fix deform/stress/clm in LAMMPS (run under mpirun -np 2):
 //   Lees-Edwards images exact while the rate changes every step (and through
 //   a box flip), the Newtonian check against rate control, restart

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // The stress controller of fix deform/stress/clm without LAMMPS, on a
 // Newtonian "material" sigma = eta gdot, against the analytic response of the
 // linearised loop.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // compute vcorr/clm, run under mpirun -np 2: a simple cubic lattice with
 // alternating window-averaged velocities has the analytic c(r) and pair
 // counts (newton on and off, 1 and 2 ranks); a sheared interacting system

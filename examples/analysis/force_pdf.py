@@ -1,4 +1,5 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
 """Contact-force distribution of a lubricate/clm run, against the seed's form
 
     PDF(theta) = a (1 - b exp(-theta^2)) exp(-c theta),   theta = |F_c| / (P d^2),
@@ -21,9 +22,15 @@ import argparse
 import math
 import sys
 
-import numpy as np
-from scipy.optimize import curve_fit
-from scipy.special import erfc
+import os
+try:
+    import numpy as np
+    from scipy.optimize import curve_fit
+    from scipy.special import erfc
+except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy, python3-matplotlib
+    sys.exit(f"{os.path.basename(sys.argv[0])}: needs the Python module '{missing.name}' "
+             "(Debian: apt-get install python3-numpy python3-scipy python3-matplotlib, "
+             "or scripts/install-deps.sh)")
 
 
 def read_dump_local(path):

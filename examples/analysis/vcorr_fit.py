@@ -1,6 +1,6 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 # lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-# GPL-2.0, like LAMMPS.
+# SPDX-License-Identifier: GPL-2.0-only
 """Velocity correlation length xi from compute vcorr/clm output.
 
 Reads the file written by
@@ -21,7 +21,13 @@ covariance, scaled by the residuals. Needs numpy only (python3-numpy).
 import argparse
 import sys
 
-import numpy as np
+import os
+try:
+    import numpy as np
+except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy, python3-matplotlib
+    sys.exit(f"{os.path.basename(sys.argv[0])}: needs the Python module '{missing.name}' "
+             "(Debian: apt-get install python3-numpy python3-scipy python3-matplotlib, "
+             "or scripts/install-deps.sh)")
 
 
 def read_blocks(path):

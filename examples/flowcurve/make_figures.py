@@ -1,6 +1,6 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 # lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-# GPL-2.0, like LAMMPS.
+# SPDX-License-Identifier: GPL-2.0-only
 """Figures of the flow-curve study (the seed's figures, reduced size), from the CSV of
 run_study.py, with constitutive-model lines from lubeclm-model when it is built.
 
@@ -24,11 +24,16 @@ import math
 import os
 import sys
 
-import matplotlib
+try:
+    import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # noqa: E402
+    import numpy as np  # noqa: E402
+except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy, python3-matplotlib
+    sys.exit(f"{os.path.basename(sys.argv[0])}: needs the Python module '{missing.name}' "
+             "(Debian: apt-get install python3-numpy python3-scipy python3-matplotlib, "
+             "or scripts/install-deps.sh)")
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))

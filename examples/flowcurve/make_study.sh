@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-2.0-only
 # The one command of the flow-curve study: runs (or resumes) every point, writes the
 # CSV, then regenerates every figure (PNG) of examples/flowcurve and examples/constraint2d.
 #   examples/flowcurve/make_study.sh [reduced|full] [run_study.py options...]

@@ -1,6 +1,6 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 # lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-# GPL-2.0, like LAMMPS.
+# SPDX-License-Identifier: GPL-2.0-only
 """Sweep driver of the flow-curve study: phi x gdot/gdot_0 x seed in the seed's
 three regimes, plus the h_max sensitivity points and the 2D-constraint run.
 

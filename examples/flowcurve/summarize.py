@@ -1,6 +1,6 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 # lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-# GPL-2.0, like LAMMPS.
+# SPDX-License-Identifier: GPL-2.0-only
 """Steady-state averages of one sheared run, with standard errors.
 
 Reads the files of ../shear/in.measure (shear_TAG.dat, msd_TAG.dat, vcorr_TAG.dat) and
@@ -22,7 +22,12 @@ import argparse
 import os
 import sys
 
-import numpy as np
+try:
+    import numpy as np
+except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy, python3-matplotlib
+    sys.exit(f"{os.path.basename(sys.argv[0])}: needs the Python module '{missing.name}' "
+             "(Debian: apt-get install python3-numpy python3-scipy python3-matplotlib, "
+             "or scripts/install-deps.sh)")
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "analysis"))
 import msd_fit  # noqa: E402

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-2.0-only
 # Regenerates every figure of examples/model from the constitutive-model tool.
 #   examples/model/make_figures.sh [path/to/lubeclm-model]   (default: build/lubeclm-model)
 # Optional: DEM=points.csv (columns phi, gdot_over_gdot0, eta_r) to overlay DEM data;

@@ -1,4 +1,5 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
 """Plot sweep.csv (sweep.py): gdot/gdot_0 and eta_r against sigma_xy/P*, imposed
 stress and imposed rate, with the constitutive model's S-curve
 (lubeclm-model flow --control pressure: the whole curve, stable and unstable).
@@ -11,10 +12,16 @@ import io
 import os
 import subprocess
 
-import matplotlib
+import sys
+try:
+    import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # noqa: E402
+except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy, python3-matplotlib
+    sys.exit(f"{os.path.basename(sys.argv[0])}: needs the Python module '{missing.name}' "
+             "(Debian: apt-get install python3-numpy python3-scipy python3-matplotlib, "
+             "or scripts/install-deps.sh)")
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 

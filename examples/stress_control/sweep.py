@@ -1,4 +1,5 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
 """Flow curve at imposed stress and at imposed rate (in.stress_control).
 
 Runs every point (two LAMMPS processes at a time), averages each run over the
@@ -18,7 +19,13 @@ import math
 import os
 import subprocess
 
-import numpy as np
+import sys
+try:
+    import numpy as np
+except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy, python3-matplotlib
+    sys.exit(f"{os.path.basename(sys.argv[0])}: needs the Python module '{missing.name}' "
+             "(Debian: apt-get install python3-numpy python3-scipy python3-matplotlib, "
+             "or scripts/install-deps.sh)")
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 

@@ -1,6 +1,6 @@
 /* ----------------------------------------------------------------------
    lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-   GPL-2.0, like LAMMPS.
+   SPDX-License-Identifier: GPL-2.0-only
 ------------------------------------------------------------------------- */
 
 #include "clm_parameter_file.h"

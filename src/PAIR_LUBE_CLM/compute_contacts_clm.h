@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-   GPL-2.0, like LAMMPS.
+   SPDX-License-Identifier: GPL-2.0-only
 
    compute contacts/clm: contact numbers, frictional fraction, overlaps and
    fabric of the contacts of pair lubricate/clm, split by friction state.

@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-   GPL-2.0, like LAMMPS.
+   SPDX-License-Identifier: GPL-2.0-only
 
    compute vcorr/clm: radial correlation c(r) of the window-averaged
    non-affine velocities of fix nonaffine/clm (Ness & Sun, eq.

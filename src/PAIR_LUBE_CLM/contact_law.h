@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-   GPL-2.0, like LAMMPS.
+   SPDX-License-Identifier: GPL-2.0-only
 
    Hookean normal + tangential contact with the Critical Load Model of
    friction (Seto et al. PRL 2013, Mari et al. JOR 2014).

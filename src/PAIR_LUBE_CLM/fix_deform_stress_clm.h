@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-   GPL-2.0, like LAMMPS.
+   SPDX-License-Identifier: GPL-2.0-only
 
    fix deform/stress/clm: simple shear at imposed shear stress. The xy
    tilt rate follows a controller on sigma_xy of pair lubricate/clm

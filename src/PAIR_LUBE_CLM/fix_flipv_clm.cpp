@@ -1,6 +1,6 @@
 /* ----------------------------------------------------------------------
    lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-   GPL-2.0, like LAMMPS.
+   SPDX-License-Identifier: GPL-2.0-only
 
    Between two reneighborings LAMMPS leaves atoms that crossed a periodic
    face outside the box; the next Domain::pbc() wraps them and, with fix

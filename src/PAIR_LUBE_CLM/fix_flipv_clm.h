@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-   GPL-2.0, like LAMMPS.
+   SPDX-License-Identifier: GPL-2.0-only
 
    fix flipv/clm: gives atoms that a box flip of fix deform ... remap v
    re-images across a tilted face the velocity shift that remap v gives

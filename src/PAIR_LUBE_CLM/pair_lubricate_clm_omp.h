@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-   GPL-2.0, like LAMMPS.
+   SPDX-License-Identifier: GPL-2.0-only
 
    pair_style lubricate/clm/omp: the same pair loop (eval<Sink>) split over
    OpenMP threads of LAMMPS's OPENMP package (package omp N, or -sf omp).

@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-   GPL-2.0, like LAMMPS.
+   SPDX-License-Identifier: GPL-2.0-only
 
    The shear-stress controller of fix deform/stress/clm, without LAMMPS:
    per unit strain gamma,

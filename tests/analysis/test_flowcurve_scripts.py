@@ -1,4 +1,5 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
 # The flow-curve study's scripts (examples/flowcurve): block averages of known
 # series, a summary that recovers the parameters of synthetic output files, and a
 # sweep that skips finished points and restarts partial ones (with a stand-in lmp).
@@ -9,7 +10,12 @@ import os
 import sys
 import tempfile
 
-import numpy as np
+try:
+    import numpy as np
+except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy, python3-matplotlib
+    sys.exit(f"{os.path.basename(sys.argv[0])}: needs the Python module '{missing.name}' "
+             "(Debian: apt-get install python3-numpy python3-scipy python3-matplotlib, "
+             "or scripts/install-deps.sh)")
 
 sys.path.insert(0, sys.argv[1])
 import run_study  # noqa: E402

@@ -1,4 +1,5 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
 """force_pdf.py recovers a known distribution: contact forces drawn from the seed's
 PDF with b = 0.75, c = 1.5 (fixed seed), written as a dump local file."""
 import math
@@ -6,7 +7,12 @@ import os
 import sys
 import tempfile
 
-import numpy as np
+try:
+    import numpy as np
+except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy, python3-matplotlib
+    sys.exit(f"{os.path.basename(sys.argv[0])}: needs the Python module '{missing.name}' "
+             "(Debian: apt-get install python3-numpy python3-scipy python3-matplotlib, "
+             "or scripts/install-deps.sh)")
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "examples", "analysis"))
 import force_pdf  # noqa: E402

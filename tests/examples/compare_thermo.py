@@ -1,6 +1,6 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 # lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-# GPL-2.0, like LAMMPS.
+# SPDX-License-Identifier: GPL-2.0-only
 """Reruns an example at its short CI setting and compares its thermo output with the
 example's reference log (log.<date>.<name>.g++.<ranks>).
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
 """Long sheared runs above jamming: do they stay finite and bounded?
 
 Runs tests/long/in.long_shear with build/lmp for each volume fraction, then reads the time

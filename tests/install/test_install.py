@@ -1,0 +1,111 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
+# `cmake --install` of the project (component lubricate-clm) into a temporary prefix gives the
+# documented layout (README, "Use with your own LAMMPS"), and the installed example runs from
+# there as a user runs it: plugin found through LAMMPS_PLUGIN_PATH, mpirun -np 2, short
+# settings; it writes its per-atom and contact dumps and its restart file, and in.continue
+# continues from that file (its first thermo line equals the last one of the first run).
+#   usage: test_install.py --build DIR --prefix DIR --lmp LMP --mpiexec MPIEXEC [--model]
+import argparse
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+
+
+def fail(message):
+    print("test_install: FAIL:", message)
+    sys.exit(1)
+
+
+def thermo_lines(log):
+    """Thermo rows (step first) of every run in a LAMMPS log."""
+    rows, reading = [], False
+    for line in log.read_text().splitlines():
+        words = line.split()
+        if words[:1] == ["Step"]:
+            reading, rows = True, rows + [[]]
+            continue
+        if reading and words[:1] == ["Loop"]:
+            reading = False
+        elif reading and words and words[0].isdigit():
+            rows[-1].append(words)
+    return rows
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--build", required=True)
+    p.add_argument("--prefix", required=True)
+    p.add_argument("--lmp", required=True)
+    p.add_argument("--mpiexec", required=True)
+    p.add_argument("--source", required=True)
+    p.add_argument("--model", action="store_true", help="lubeclm-model was built")
+    a = p.parse_args()
+    prefix = pathlib.Path(a.prefix)
+    shutil.rmtree(prefix, ignore_errors=True)
+    subprocess.run(["cmake", "--install", a.build, "--prefix", str(prefix),
+                    "--component", "lubricate-clm"], check=True, stdout=subprocess.DEVNULL)
+    version = pathlib.Path(a.source, "VERSION").read_text().strip()
+
+    layout = ["lib/lubricate-clm/lubricateclmplugin.so",
+              "share/lubricate-clm/potentials/ness_sun_2016.clm",
+              "share/lubricate-clm/examples/shear/in.shear_phi0.55",
+              "share/lubricate-clm/examples/shear/in.continue",
+              "share/lubricate-clm/examples/analysis/force_pdf.py",
+              "share/doc/lubricate-clm/README.md", "share/doc/lubricate-clm/CHANGELOG.md",
+              "share/doc/lubricate-clm/LICENSE", "share/doc/lubricate-clm/pair_lubricate_clm.rst"]
+    if a.model:
+        layout.append("bin/lubeclm-model")
+    for f in layout:
+        if not (prefix / f).is_file():
+            fail(f"{f} not installed")
+    if a.model:
+        out = subprocess.run([str(prefix / "bin/lubeclm-model"), "--version"], check=True,
+                             capture_output=True, text=True).stdout
+        if out.strip() != f"lubeclm-model {version} (lubricate/clm)":
+            fail(f"lubeclm-model --version says {out!r}")
+
+    work = prefix.parent / (prefix.name + "-run")
+    shutil.rmtree(work, ignore_errors=True)
+    shutil.copytree(prefix / "share/lubricate-clm/examples/shear", work)
+    env = dict(os.environ, LAMMPS_PLUGIN_PATH=str(prefix / "lib/lubricate-clm"))
+
+    def run(*args):
+        r = subprocess.run([a.mpiexec, "-np", "2", a.lmp, *args], cwd=work, env=env,
+                           capture_output=True, text=True)
+        if r.returncode != 0:
+            fail(f"{' '.join(args)} exited with {r.returncode}:\n{r.stdout[-3000:]}\n{r.stderr[-2000:]}")
+        return r.stdout
+
+    run("-in", "in.shear_phi0.55", "-var", "N", "300", "-var", "strain", "0.01", "-log", "first.log")
+    log = (work / "first.log").read_text()
+    if f"lubricate/clm {version} (compiled for LAMMPS" not in log:
+        fail("the plugin did not load from LAMMPS_PLUGIN_PATH with its version line")
+    atoms = (work / "atoms_phi0.55.dump").read_text().splitlines()
+    header = "ITEM: ATOMS id type radius x y z vx vy vz omegax omegay omegaz fluid_xx"
+    if not any(line.startswith(header) for line in atoms):
+        fail("atoms_phi0.55.dump has no OVITO-readable header " + header)
+    contacts = (work / "contact_forces.dump").read_text()
+    if "ITEM: ENTRIES id1 id2 Fn Ft" not in contacts:
+        fail("contact_forces.dump has no columns id1 id2 Fn Ft")
+    if not (work / "restart.shear_phi0.55").is_file():
+        fail("no restart file restart.shear_phi0.55")
+
+    run("-in", "in.continue", "-var", "strain", "0.01", "-log", "continued.log")
+    if not (work / "restart.shear_phi0.55.continued").is_file():
+        fail("in.continue wrote no restart.shear_phi0.55.continued")
+    first, continued = thermo_lines(work / "first.log"), thermo_lines(work / "continued.log")
+    last, start = first[-1][-1], continued[-1][0]
+    if last != start:
+        fail(f"the continued run starts at {start}, the first run ended at {last}")
+    if int(continued[-1][-1][0]) != 2 * int(last[0]):
+        fail(f"the continued run ended at step {continued[-1][-1][0]}, not {2 * int(last[0])}")
+    print(f"test_install: layout of {len(layout)} files, example and continuation ran "
+          f"(step {last[0]}: {' '.join(last[1:4])})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
