@@ -20,13 +20,14 @@ namespace {
 const std::string source_dir = LUBECLM_SOURCE_DIR;
 const std::string packing_data = "write_data_packing.data";
 
-// coefficients with all 17 significant digits in use: %g (6 digits) would change them
-const std::string coeffs = "pair_coeff 1 1 10000.123456789012 2857.1428571428573 0.8123456789012345 "
+// coefficients with all 16-17 significant digits in use (each written as the shortest decimal
+// that reads back to the same double): %g (6 digits) would change them
+const std::string coeffs = "pair_coeff 1 1 10000.123456789011 2857.1428571428573 0.8123456789012345 "
                            "0.14159265358979323\n"
-                           "pair_coeff 1 2 12000.987654321098 3428.5714285714289 0.6543210987654321 "
-                           "0.27182818284590452\n"
-                           "pair_coeff 2 2 14000.314159265358 4000.0000000000005 0.5 "
-                           "0.33333333333333331\n";
+                           "pair_coeff 1 2 12000.987654321098 3428.571428571429 0.6543210987654321 "
+                           "0.27182818284590454\n"
+                           "pair_coeff 2 2 14000.314159265357 4000.0000000000005 0.5 "
+                           "0.3333333333333333\n";
 const std::string rounded = "pair_coeff 1 1 10000.1 2857.14 0.812346 0.141593\n"
                             "pair_coeff 1 2 12001 3428.57 0.654321 0.271828\n"
                             "pair_coeff 2 2 14000.3 4000 0.5 0.333333\n";
@@ -91,11 +92,14 @@ TEST(WriteData, PairIJSectionHoldsEveryTypePairAtFullPrecision)
 {
   const std::string text = read_file("written_ij.data");
   ASSERT_NE(text.find("PairIJ Coeffs # lubricate/clm"), std::string::npos) << text.substr(0, 2000);
-  EXPECT_NE(text.find("\n1 1 10000.123456789012 2857.1428571428573 0.8123456789012345 "
+  EXPECT_NE(text.find("\n1 1 10000.123456789011 2857.1428571428573 0.8123456789012345 "
                       "0.14159265358979323\n"),
             std::string::npos);
-  EXPECT_NE(text.find("\n1 2 12000.987654321098 "), std::string::npos);
-  EXPECT_NE(text.find("\n2 2 14000.314159265358 "), std::string::npos);
+  EXPECT_NE(text.find("\n1 2 12000.987654321098 3428.571428571429 0.6543210987654321 "
+                      "0.27182818284590454\n"),
+            std::string::npos);
+  EXPECT_NE(text.find("\n2 2 14000.314159265357 4000.0000000000005 0.5 0.3333333333333333\n"),
+            std::string::npos);
 }
 
 TEST(WriteData, RunFromDataFileIsBitIdentical)

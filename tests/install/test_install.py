@@ -4,7 +4,7 @@
 # documented layout (README, "Use with your own LAMMPS"), and the installed example runs from
 # there as a user runs it: plugin found through LAMMPS_PLUGIN_PATH, mpirun -np 2, short
 # settings; it writes its per-atom and contact dumps and its restart file, and in.continue
-# continues from that file (its first thermo line equals the last one of the first run).
+# continues from that file (ending where one uninterrupted run of the same strain ends).
 #   usage: test_install.py --build DIR --prefix DIR --lmp LMP --mpiexec MPIEXEC [--model]
 import argparse
 import os
@@ -97,13 +97,21 @@ def main():
     if not (work / "restart.shear_phi0.55.continued").is_file():
         fail("in.continue wrote no restart.shear_phi0.55.continued")
     first, continued = thermo_lines(work / "first.log"), thermo_lines(work / "continued.log")
-    last, start = first[-1][-1], continued[-1][0]
-    if last != start:
-        fail(f"the continued run starts at {start}, the first run ended at {last}")
-    if int(continued[-1][-1][0]) != 2 * int(last[0]):
-        fail(f"the continued run ended at step {continued[-1][-1][0]}, not {2 * int(last[0])}")
+    last, start, end = first[-1][-1], continued[-1][0], continued[-1][-1]
+    if start[0] != last[0] or start[1] != last[1]:
+        fail(f"the continued run starts at step/strain {start[:2]}, the first run ended at {last[:2]}")
+    # the same strain in one run: the continuation follows it (to 1e-3: round-off after the
+    # restart, which reorders the atoms, grows to ~1e-5 in 2000 steps)
+    run("-in", "in.shear_phi0.55", "-var", "N", "300", "-var", "strain", "0.02", "-log", "whole.log")
+    whole = {row[0]: row for row in thermo_lines(work / "whole.log")[-1]}
+    if end[0] not in whole:
+        fail(f"the continued run ended at step {end[0]}, the uninterrupted one has no such step")
+    for a_, b_ in zip(end[1:], whole[end[0]][1:]):
+        x, y = float(a_), float(b_)
+        if abs(x - y) > 1e-3 * max(abs(x), abs(y)) + 1e-12:
+            fail(f"step {end[0]}: continued {end} != uninterrupted {whole[end[0]]}")
     print(f"test_install: layout of {len(layout)} files, example and continuation ran "
-          f"(step {last[0]}: {' '.join(last[1:4])})")
+          f"(step {end[0]}: {' '.join(end[1:4])})")
     return 0
 
 
