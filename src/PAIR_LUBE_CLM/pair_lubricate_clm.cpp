@@ -504,23 +504,23 @@ void PairLubricateCLM::check_timestep()
       if (!setflag[i][j] || minmass[i] >= BIG || minmass[j] >= BIG) continue;
       const double m = minmass[i] * minmass[j] / (minmass[i] + minmass[j]);
       const double contact_dt = 0.2 * std::sqrt(m / kn[i][j]);
-      stable_dt_contact = MIN(stable_dt_contact, contact_dt);
       if (dt_now > contact_dt && comm->me == 0)
         error->warning(FLERR,
                        "Pair style lubricate/clm: timestep {} is above 0.2 sqrt(m/kn) = {} for "
                        "type pair {} {}: the contact spring is under-resolved",
                        dt_now, contact_dt, i, j);
+      stable_dt_contact = MIN(stable_dt_contact, contact_dt);
       if (eta <= 0.0) continue;
       const PairGeometry g = geometry(maxrad[i], maxrad[j]);
       const double drag = drag_factor() * resistance(g.coeffs, g.hmin).squeeze_i;
       const double lube_dt = m / drag;
-      stable_dt_lube = MIN(stable_dt_lube, lube_dt);
       if (dt_now > lube_dt && comm->me == 0)
         error->warning(FLERR,
                        "Pair style lubricate/clm: timestep {} is above m/(6 pi eta a_sq(h_min)) = "
                        "{} for type pair {} {}: lubrication at h_min is integrated unstably "
                        "(reduce dt, or raise hmin)",
                        dt_now, lube_dt, i, j);
+      stable_dt_lube = MIN(stable_dt_lube, lube_dt);
     }
 }
 
