@@ -7,20 +7,7 @@
 # (README, "Use with your own LAMMPS").
 set -euo pipefail
 cd "$(dirname "$0")/.."
-if [ "${LUBECLM_NO_DEPS:-0}" = 1 ]; then
-  echo "build: LUBECLM_NO_DEPS=1: not installing packages"
-elif command -v apt-get >/dev/null && command -v dpkg-query >/dev/null; then
-  bash scripts/install-deps.sh
-else
-  cat <<'MSG'
-build: no apt here, so nothing is installed. The build needs: a C++17 compiler, CMake >= 3.16,
-  an MPI library with its compiler wrappers (Open MPI or MPICH), FFTW3 (superbuild), GoogleTest
-  (tests), GSL (lubeclm-model), ccache (optional), xz (the pinned LAMMPS source), Python 3 with
-  numpy, scipy and matplotlib (analysis scripts and some tests), valgrind (scripts/memcheck.sh).
-  The superbuild fetches its LAMMPS source through Debian's archive: elsewhere give a source
-  tree with -DLAMMPS_SOURCE_DIR, or build the plugin alone against your LAMMPS.
-MSG
-fi
+bash scripts/install-deps.sh --auto
 export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache}
 # paths relative to the checkout, so that clones in other folders share the cache
 # (and the debug info must not pin the working directory into the hash)

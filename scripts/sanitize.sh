@@ -6,7 +6,9 @@
 # build-asan/, against the non-instrumented LAMMPS of build/ (scripts/build.sh makes it), so
 # only our own code is compiled again. Then the test suite runs: the GoogleTest programs (one and
 # two MPI ranks) and the short sheared example through build/lmp with the sanitizer runtime
-# preloaded. Any sanitizer report stops the program with an error and fails the step.
+# preloaded. Any sanitizer report stops the program with an error and fails the step. Not run
+# there: the Python-only tests (analysis, packaging), the long run, and the install test (it
+# would load the instrumented plugin into lmp without the preloaded runtime).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -f build/liblammps.so ] || { echo "sanitize.sh: build/liblammps.so missing: run scripts/build.sh first" >&2; exit 1; }
@@ -34,4 +36,4 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 # the python analysis tests run no compiled code of ours; the long run is the example's model
 # again, at length (lmp without the preload)
-ctest --test-dir build-asan --output-on-failure -E '^(analysis_|long_run_short)'
+ctest --test-dir build-asan --output-on-failure -E '^(analysis_|long_run_short|install_layout|packaging_)'

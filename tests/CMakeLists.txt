@@ -146,6 +146,9 @@ add_test(NAME packaging_spdx
 add_test(NAME packaging_python_scripts
          COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_python_scripts.py
                  ${PROJECT_SOURCE_DIR})
+add_test(NAME packaging_install_deps
+         COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_install_deps.py
+                 ${PROJECT_SOURCE_DIR})
 add_test(NAME packaging_script_tools
          COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_script_tools.py
                  ${PROJECT_SOURCE_DIR})
