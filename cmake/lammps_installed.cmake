@@ -47,7 +47,7 @@ if(NOT EXISTS "${LAMMPS_SOURCE_DIR}/src/version.h" OR NOT EXISTS "${LAMMPS_SOURC
                       "(no src/version.h and src/lammpsplugin.h)")
 endif()
 
-# version of the headers, in LAMMPS's own dotted form (year.month.day, as in LAMMPSConfigVersion)
+# version of the headers as yyyymmdd, compared with the one in LAMMPSConfigVersion.cmake
 file(STRINGS ${LAMMPS_SOURCE_DIR}/src/version.h _line REGEX "define LAMMPS_VERSION ")
 string(REGEX REPLACE ".*\"([0-9]+) ([A-Za-z]+) ([0-9]+)\".*" "\\1 \\2 \\3" _header_date "${_line}")
 string(REGEX REPLACE ".*\"([0-9]+) ([A-Za-z]+) ([0-9]+)\".*" "\\3;\\2;\\1" _ymd "${_line}")
@@ -56,9 +56,17 @@ list(GET _ymd 1 _m)
 list(GET _ymd 2 _d)
 set(_months x Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
 list(FIND _months ${_m} _mi)
-set(_header_version "${_y}.${_mi}.${_d}")
-string(REGEX MATCH "^[0-9]+\\.[0-9]+\\.[0-9]+" _installed_version "${LAMMPS_VERSION}")
-if(NOT _installed_version STREQUAL _header_version)
+math(EXPR _header_number "${_y} * 10000 + ${_mi} * 100 + ${_d}")
+# the installed version: "2026.7.4.0" (LAMMPS 2025 and later) or "20250204" (earlier form)
+if(LAMMPS_VERSION MATCHES "^([0-9]+)\\.([0-9]+)\\.([0-9]+)")
+  math(EXPR _installed_number "${CMAKE_MATCH_1} * 10000 + ${CMAKE_MATCH_2} * 100 + ${CMAKE_MATCH_3}")
+elseif(LAMMPS_VERSION MATCHES "^([0-9][0-9][0-9][0-9][0-9][0-9][0-9][0-9])")
+  set(_installed_number "${CMAKE_MATCH_1}")
+else()
+  set(_installed_number "unknown")
+endif()
+set(_header_version "${_header_number}")
+if(NOT _installed_number STREQUAL _header_number)
   message(FATAL_ERROR
     "LUBECLM_PLUGIN_ONLY: version mismatch: the installed LAMMPS (${LAMMPS_DIR}) is "
     "${LAMMPS_VERSION}, the source tree LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR} is "
