@@ -7,7 +7,7 @@
 #      EXTRA-FIX for the stock styles the tests compare against) and installed with
 #      `cmake --install` into build-lammps2026/prefix;
 #   2. the plugin alone built against that install (-DLUBECLM_PLUGIN_ONLY=ON) and installed into
-#      the same prefix;
+#      the same prefix; configuring it against the headers of another version must fail;
 #   3. the main example run from the installed examples folder with
 #      `mpirun -np 2 <prefix>/bin/lmp -in in.shear_phi0.55` (plugin from LAMMPS_PLUGIN_PATH);
 #   4. the whole test suite of the plugin-only build (kernels, the LAMMPS-facing tests, the
@@ -72,6 +72,25 @@ plugin_build() {
   cmake --install "$dir/plugin" --component lubricate-clm >/dev/null
 }
 substep "plugin-only build against the installed LAMMPS" plugin_build
+
+# ... and refuses headers of another LAMMPS version at configure time (those of the default
+# 4 Feb 2025 source, when it is in the cache)
+mismatch() {
+  local other
+  if ! other=$(bash scripts/fetch-lammps.sh 20250204+dfsg.1-2 2>/dev/null | tail -n 1); then
+    echo "compat: (no 4 Feb 2025 source to try)"; return 0
+  fi
+  rm -rf "$dir/mismatch"
+  if cmake -S . -B "$dir/mismatch" -DLUBECLM_PLUGIN_ONLY=ON -DCMAKE_PREFIX_PATH="$prefix" \
+       -DLAMMPS_SOURCE_DIR="$other" > "$dir/mismatch.log" 2>&1; then
+    echo "compat: configuring against the headers of another LAMMPS version succeeded" >&2
+    return 1
+  fi
+  grep -q "version mismatch" "$dir/mismatch.log" \
+    || { cat "$dir/mismatch.log" >&2; echo "compat: no version-mismatch message" >&2; return 1; }
+  grep -A2 "version mismatch" "$dir/mismatch.log" | head -n 3
+}
+substep "plugin-only configure against mismatched headers fails" mismatch
 
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 # 3. the main example from the installed examples folder, as a user runs it

@@ -134,6 +134,18 @@ add_test(NAME install_layout
                  --source ${PROJECT_SOURCE_DIR} ${_install_model_flag})
 set_tests_properties(install_layout PROPERTIES ENVIRONMENT "${LUBECLM_MPI_ENV}" PROCESSORS 2)
 
+# the plugin-only build against this build's LAMMPS installed the upstream way: configures with
+# the matching source tree, refuses other headers, a missing source tree or LAMMPS (superbuild)
+if(NOT LUBECLM_PLUGIN_ONLY AND NOT LUBECLM_LAMMPS_BUILD_DIR)
+  add_test(NAME plugin_only_configure
+           COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/install/test_plugin_only_configure.py
+                   --build ${PROJECT_BINARY_DIR} --source ${PROJECT_SOURCE_DIR}
+                   --lammps-source ${LAMMPS_SOURCE_DIR}
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/plugin_only_configure)
+  set_tests_properties(plugin_only_configure PROPERTIES
+                       ENVIRONMENT "${LUBECLM_MPI_ENV}" PROCESSORS 2)
+endif()
+
 # the documentation's error tables list only messages the code (or LAMMPS) prints
 add_test(NAME packaging_error_tables
          COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_error_tables.py
