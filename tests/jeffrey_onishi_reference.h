@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Jeffrey & Onishi's near-field resistance functions, written in their own
 // notation (lambda = a_j/a_i, xi = 2h/(a_i+a_j)), independently of the kernel
 // in src/PAIR_LUBE_CLM/lubrication_law.h (which uses a_i + a_j and a_i a_j):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Kernel tests: lubrication resistances and the CLM contact law, without LAMMPS.
 // Expected resistances come from jeffrey_onishi_reference.h (the published
 // forms, written independently of the kernel) and textbook limits.

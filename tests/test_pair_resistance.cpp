@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // The pair resistance of lubrication_law.h as a whole, without LAMMPS: the
 // 12x12 matrix that maps the velocities (v_i, w_i, v_j, w_j) of two spheres to
 // minus their forces and torques, built by applying unit velocities to

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Rotation in frictionless simple shear, run under mpirun -np 2: with the
 // default law (the Jeffrey-Onishi pair resistance) the mean spin settles at the
 // vorticity, -gdot/2 for u_x = gdot y, and the steady stress is symmetric; the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Against code nobody here wrote: stock LAMMPS styles in the same binary.
 //  (a) eta_f = 0, F_CL = 0: a sheared dense random packing follows the
 //      trajectory of pair gran/hooke/history (same kn, kt, mu, no damping).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // fix deform/stress/clm in LAMMPS (run under mpirun -np 2):
 //   Lees-Edwards images exact while the rate changes every step (and through
 //   a box flip), the Newtonian check against rate control, restart
@@ -276,7 +277,14 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         ErrorCase{"missing_target", "fix s all deform/stress/clm", "missing target sigma_xy"},
         ErrorCase{"nonnumeric_target", "fix s all deform/stress/clm big rate 0.1",
-                  "Expected floating point"},
+                  "Fix deform/stress/clm: sigma_xy (the first argument) must be a number, got "
+                  "'big' (usage: fix ID group deform/stress/clm sigma_xy rate gdot0"},
+        ErrorCase{"nonnumeric_rate", "fix s all deform/stress/clm 1.0 rate fast",
+                  "Fix deform/stress/clm: rate must be a number, got 'fast'"},
+        ErrorCase{"nonnumeric_gain", "fix s all deform/stress/clm 1.0 rate 0.1 gain high",
+                  "Fix deform/stress/clm: gain must be a number, got 'high'"},
+        ErrorCase{"nonnumeric_rate_max", "fix s all deform/stress/clm 1.0 rate 0.1 rate/max x",
+                  "Fix deform/stress/clm: rate/max must be a number, got 'x'"},
         ErrorCase{"zero_target", "fix s all deform/stress/clm 0 rate 0.1",
                   "target sigma_xy = 0 must be nonzero"},
         ErrorCase{"missing_rate", "fix s all deform/stress/clm 1.0", "needs the keyword rate"},
@@ -289,7 +297,7 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"average_not_positive", "fix s all deform/stress/clm 1.0 rate 0.1 average -1",
                   "average = -1 must be > 0"},
         ErrorCase{"kinetic_not_logical", "fix s all deform/stress/clm 1.0 rate 0.1 kinetic maybe",
-                  "Expected boolean"},
+                  "Fix deform/stress/clm: kinetic must be yes or no, got 'maybe'"},
         ErrorCase{"keyword_without_value", "fix s all deform/stress/clm 1.0 rate 0.1 gain",
                   "keyword gain needs a value"},
         ErrorCase{"unknown_keyword", "fix s all deform/stress/clm 1.0 rate 0.1 damping 2",

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // Two spheres in a real LAMMPS run: each force term of pair lubricate/clm
 // against its analytic value (Jeffrey & Onishi / Reynolds / Hooke / CLM).
 

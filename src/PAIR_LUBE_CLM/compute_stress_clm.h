@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-   GPL-2.0, like LAMMPS.
+   SPDX-License-Identifier: GPL-2.0-only
 
    compute stress/clm (global) and stress/clm/atom (per atom): the stress
    of pair lubricate/clm split into fluid (lubrication) and contact parts,

@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-   GPL-2.0, like LAMMPS.
+   SPDX-License-Identifier: GPL-2.0-only
 
    The pair loop of lubricate/clm over ilist[iifrom..iito), written once
    for the serial style and the OpenMP style: where forces, torques and
