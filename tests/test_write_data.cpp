@@ -163,7 +163,9 @@ TEST(SettingsSummary, NamesTheLaw)
       lmp.run("log summary_law.log\n" + setup("written_ij.data") + "pair_style lubricate/clm 1.0 " +
               options + "\n" + coeffs + "neighbor 0.1 bin\nrun 0 post no\nlog none");
     }
-    const std::string text = read_file("summary_law.log");
+    std::string text = read_file("summary_law.log");
+    // undo the wrapping (continuation lines are indented by two spaces)
+    for (size_t at; (at = text.find("\n  ")) != std::string::npos;) text.replace(at, 3, " ");
     EXPECT_NE(text.find("pair lubricate/clm: lubrication law " + law), std::string::npos)
         << options << "\n" << text;
   }

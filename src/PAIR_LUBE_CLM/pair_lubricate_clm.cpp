@@ -24,6 +24,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <sstream>
 
 using namespace LAMMPS_NS;
 using namespace LubeCLM;
@@ -702,7 +703,9 @@ void PairLubricateCLM::print_settings(const std::string &law)
   last_summary = text;
   // one paragraph, wrapped at 80 columns
   std::string wrapped, line;
-  for (const auto &word : utils::split_words(text)) {
+  // split at blanks only (utils::split_words would treat quotes and apostrophes as quoting)
+  std::istringstream words(text);
+  for (std::string word; words >> word;) {
     if (!line.empty() && line.size() + 1 + word.size() > 80) {
       wrapped += line + "\n";
       line = "  ";
