@@ -32,4 +32,5 @@ cmake --build "$dir" -j "$(nproc)"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 "$dir/lmp" -h > "$dir/lmp-help.txt"
 echo "compat: LAMMPS $(sed -n 's/^Large-scale.* - //p' "$dir/lmp-help.txt")"
-ctest --test-dir "$dir" --output-on-failure
+# the workflow tests (Snakemake, Slurm: the studies' plumbing, not the plugin) run once, in build/
+ctest --test-dir "$dir" --output-on-failure -E '^workflow_'

@@ -8,7 +8,9 @@ packages=(
   libopenmpi-dev openmpi-bin libfftw3-dev
   googletest libgtest-dev libgmock-dev
   libgsl-dev
-  python3 python3-numpy python3-scipy python3-matplotlib
+  python3 python3-numpy python3-scipy python3-matplotlib python3-yaml
+  snakemake                      # the studies' workflows (examples/*/Snakefile)
+  slurm-wlm munge                # the single-node Slurm of tests/workflow/slurm_study.sh
 )
 
 missing=()

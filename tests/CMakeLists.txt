@@ -126,3 +126,20 @@ add_test(NAME long_run_short
          COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/long/long_run.py --lmp $<TARGET_FILE:lmp>
                  --plugin $<TARGET_FILE:lubricateclmplugin> --N 300 --steps 20000 --phis 0.60
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/long)
+
+# the studies' workflows (Snakemake, examples/*/Snakefile) at their CI size: the flow-curve
+# study on this machine (make_study.sh ci, then again: nothing reruns) and through a
+# single-node Slurm that the test starts and stops (tests/workflow/slurm_study.sh: every
+# point an sbatch job, CSV equal to the local one; "Skipped" where Slurm cannot start, a
+# failure under CI), and the stress-control sweep on this machine
+add_test(NAME workflow_flowcurve_slurm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/workflow/slurm_study.sh --lmp $<TARGET_FILE:lmp>
+                 --plugin $<TARGET_FILE:lubricateclmplugin> --tool $<TARGET_FILE:lubeclm-model>)
+set_tests_properties(workflow_flowcurve_slurm PROPERTIES ENVIRONMENT "${LUBECLM_MPI_ENV}"
+                     PROCESSORS 2 SKIP_RETURN_CODE 77 TIMEOUT 1200)
+add_test(NAME workflow_stress_control
+         COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/stress_control_ci.py
+                 --lmp $<TARGET_FILE:lmp> --plugin $<TARGET_FILE:lubricateclmplugin>
+                 --model $<TARGET_FILE:lubeclm-model>)
+set_tests_properties(workflow_stress_control PROPERTIES ENVIRONMENT "${LUBECLM_MPI_ENV}"
+                     PROCESSORS 2 TIMEOUT 600)

@@ -2,9 +2,10 @@
 # lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
 # GPL-2.0, like LAMMPS.
 """Figures of the flow-curve study (the seed's figures, reduced size), from the CSV of
-run_study.py, with constitutive-model lines from lubeclm-model when it is built.
+the workflow (Snakefile), with constitutive-model lines from lubeclm-model when it is built.
 
     make_figures.py [--csv results_reduced.csv] [--runs runs_reduced] [--tool ../../build/lubeclm-model]
+                    [--outdir .] [--only FIGURE]
 
 Writes here:
   flow_curves.png           eta_r vs gdot/gdot_0 (a) and vs St (b, c), model lines
@@ -188,7 +189,9 @@ def micro_panel(ax, rows, key, x_key, groups):
                             fmt=marker + style, color=colour, capsize=2, ms=4,
                             label=f"{g.__doc__}, {name}")
         else:
-            ax.errorbar(x, [r[key] for r in sel], yerr=[r[key + "_se"] for r in sel],
+            err = [r[key + "_se"] for r in sel]
+            ax.errorbar(x, [r[key] for r in sel],    # (no error bars where none is finite)
+                        yerr=err if np.isfinite(err).any() else None,
                         fmt="o" + style, color=colour, capsize=2, ms=4, label=g.__doc__)
 
 
@@ -292,22 +295,37 @@ def main():
     ap.add_argument("--csv", default=os.path.join(HERE, "results_reduced.csv"))
     ap.add_argument("--runs", default=os.path.join(HERE, "runs_reduced"))
     ap.add_argument("--tool", default=os.path.join(REPO, "build", "lubeclm-model"))
+    ap.add_argument("--outdir", default=HERE, help="folder of the PNGs (default: here)")
+    ap.add_argument("--constraint2d-png",
+                    default=os.path.join(HERE, "..", "constraint2d", "stress_vs_time.png"))
+    ap.add_argument("--only", choices=FIGURES,
+                    help="draw this figure only (the workflow's rule per figure)")
     args = ap.parse_args()
+    want = lambda name: args.only in (None, name)    # noqa: E731
+    out = lambda name: os.path.join(args.outdir, name)    # noqa: E731
+    os.makedirs(args.outdir, exist_ok=True)
     rows = read_rows(args.csv)
     written = []
     for name, fn in [("flow_curves.png", lambda o: flow_curves(rows, args.tool, o)),
                      ("viscosity_vs_phi.png", lambda o: viscosity_vs_phi(rows, o)),
                      ("contact_normal_tangential.png", lambda o: normal_tangential(rows, o))]:
-        fn(os.path.join(HERE, name))
-        written.append(name)
-    microstructure(rows, os.path.join(HERE, "microstructure_vs_rate.png"),
-                   os.path.join(HERE, "microstructure_vs_phi.png"))
-    written += ["microstructure_vs_rate.png", "microstructure_vs_phi.png"]
-    if strain_dependence(args.runs, os.path.join(HERE, "strain_dependence.png")):
+        if want(name[:-4]):
+            fn(out(name))
+            written.append(name)
+    if want("microstructure"):
+        microstructure(rows, out("microstructure_vs_rate.png"), out("microstructure_vs_phi.png"))
+        written += ["microstructure_vs_rate.png", "microstructure_vs_phi.png"]
+    if want("strain_dependence") and strain_dependence(args.runs, out("strain_dependence.png")):
         written.append("strain_dependence.png")
-    if constraint2d(args.runs, os.path.join(HERE, "..", "constraint2d", "stress_vs_time.png")):
-        written.append("../constraint2d/stress_vs_time.png")
+    if want("constraint2d") and constraint2d(args.runs, args.constraint2d_png):
+        written.append(args.constraint2d_png)
+    if args.only and not written:
+        sys.exit(f"make_figures.py: no data for {args.only} in {args.runs}")
     print("wrote " + " ".join(written))
+
+
+FIGURES = ["flow_curves", "viscosity_vs_phi", "contact_normal_tangential", "microstructure",
+           "strain_dependence", "constraint2d"]
 
 
 if __name__ == "__main__":

@@ -1,13 +1,26 @@
 #!/bin/bash
-# The one command of the flow-curve study: runs (or resumes) every point, writes the
-# CSV, then regenerates every figure (PNG) of examples/flowcurve and examples/constraint2d.
-#   examples/flowcurve/make_study.sh [reduced|full] [run_study.py options...]
-# reduced (default): ~45 min on 2 free cores; full: see examples/flowcurve/README.md.
-# A finished study only redraws its figures (seconds).
+# The one command of the flow-curve study: runs (or resumes) every point, writes the CSV
+# and its provenance, then regenerates every figure (PNG) of examples/flowcurve and
+# examples/constraint2d, through the Snakemake workflow of this folder (Snakefile).
+#   examples/flowcurve/make_study.sh [ci|reduced|full] [snakemake options...]
+# reduced (default): ~25-45 min on 2 free cores; ci: seconds (figures in figures_ci/);
+# full: see examples/flowcurve/README.md (meant for a cluster: --profile examples/workflow/slurm).
+# Finished points (runs_STUDY/POINT/done.json) are never rerun, so an interrupted study
+# resumes where it stopped; a finished study only redraws what is missing (seconds).
+# Extra options go to snakemake, e.g. -n (list what would run), -j 4, --profile DIR,
+# --config lmp=/path/to/lmp plugin=/path/to/lubricateclmplugin.so.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 study=${1:-reduced}
 shift || true
-python=/usr/bin/python3    # Debian's, with numpy and matplotlib
-"$python" "$here/run_study.py" --study "$study" "$@"
-"$python" "$here/make_figures.py" --csv "$here/results_$study.csv" --runs "$here/runs_$study"
+case "$study" in
+  ci|reduced|full) ;;
+  *) echo "usage: $0 [ci|reduced|full] [snakemake options...]" >&2; exit 2 ;;
+esac
+command -v snakemake >/dev/null || { echo "$0: snakemake not found (scripts/install-deps.sh installs it)" >&2; exit 1; }
+export CLM_STUDY_START=${CLM_STUDY_START:-$(date +%s)}
+# 2 jobs on 2 cores; only a missing output makes a rule run (not a changed Snakefile or
+# parameter), so finished points stay finished; a point that fails does not stop the others
+exec snakemake --snakefile "$here/Snakefile" --directory "$here" \
+  --configfile "$here/config/$study.yaml" --jobs 2 \
+  --rerun-triggers mtime --rerun-incomplete --keep-going --quiet rules "$@"

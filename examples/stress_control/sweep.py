@@ -1,26 +1,34 @@
 #!/usr/bin/python3
-"""Flow curve at imposed stress and at imposed rate (in.stress_control).
+# lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
+# GPL-2.0, like LAMMPS.
+"""Flow curve at imposed stress and at imposed rate (in.stress_control): the points of a
+sweep and the analysis of one run. The sweep itself runs through the Snakemake workflow
+of this folder (Snakefile; the sweeps in config/*.yaml):
 
-Runs every point (two LAMMPS processes at a time), averages each run over the
-second half of its strain, writes sweep.csv, then plots it with plot_sweep.py.
+    snakemake -s examples/stress_control/Snakefile -d examples/stress_control \
+              --configfile examples/stress_control/config/phi0.56.yaml -j 2
 
-    ./sweep.py --lmp ../../build/lmp --plugin ../../build/lubricateclmplugin.so
+Each run is averaged over the second half of its strain. Columns of the CSV: control,
+phi, imposed, sigma_hat, rate_hat (measured; sigma_hat = sigma_xy/P*, rate_hat =
+gdot/gdot_0), their standard errors, eta_r and its error, f (frictional fraction of
+contacts), Z_frictional, strain (total). Errors: standard error of the mean of 5 blocks
+of the averaged window.
 
-Columns of sweep.csv: control, phi, sigma_hat, rate_hat (imposed or measured,
-sigma_hat = sigma_xy/P*, rate_hat = gdot/gdot_0), their standard errors, eta_r
-and its error, f (frictional fraction of contacts), Z_frictional, strain (total).
-Errors: standard error of the mean of 5 blocks of the averaged window.
+    sweep.py --config config/phi0.56.yaml      # lists the points
+    sweep.py --analyse RUNDIR                  # the averages of one finished run
 """
 import argparse
-import concurrent.futures
 import csv
+import glob
 import math
 import os
-import subprocess
 
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
+COLUMNS = ["control", "phi", "imposed", "sigma_hat", "sigma_hat_err", "rate_hat", "rate_hat_err",
+           "eta_r", "eta_r_err", "f", "Z_frictional", "strain"]
 
 
 def expected_eta_r(sigma_hat):
@@ -30,24 +38,52 @@ def expected_eta_r(sigma_hat):
     return math.exp(math.log(30.0) + math.log(800.0 / 30.0) * s / (1.0 + s))
 
 
-def run_point(args, control, value, etar0=None):
-    tag = f"{control}_{value:g}"
-    var = ["-var", "control", control, "-var", "N", str(args.N), "-var", "phi", str(args.phi),
-           "-var", "strain", str(args.strain), "-var", "seed", str(args.seed),
-           "-var", "plugin", args.plugin]
-    if control == "stress":
-        guess = etar0 if etar0 is not None else expected_eta_r(value)
-        var += ["-var", "sigma_hat", f"{value:g}", "-var", "etar0", f"{guess:.6g}"]
-        datfile = f"stress_{args.phi}_{value:g}_1.0.dat"
-    else:
-        var += ["-var", "rate_hat", f"{value:g}"]
-        datfile = f"rate_{args.phi}_2.0_{value:g}.dat"
-    cmd = [args.lmp, "-in", "in.stress_control", "-log", f"log.{tag}", "-screen", "none"] + var
-    subprocess.run(cmd, cwd=args.workdir, check=True)
-    return control, value, analyse(os.path.join(args.workdir, datfile), args)
+def points_of(config):
+    """The runs of a sweep config: stress points {value, etar0 (default: the rough
+    guess), strain (default: the sweep's)} and rate points (a value or {value, strain})."""
+    N, phi, seed = int(config["N"]), float(config["phi"]), int(config["seed"])
+    default_strain = float(config["strain"])
+    pts = []
+    for control in ("stress", "rate"):
+        for item in config.get(control) or []:
+            item = item if isinstance(item, dict) else dict(value=item)
+            value = float(item["value"])
+            strain = float(item.get("strain", default_strain))
+            var = dict(control=control, N=N, phi=phi, strain=strain, seed=seed)
+            if control == "stress":
+                etar0 = item.get("etar0")
+                guess = float(etar0) if etar0 is not None else expected_eta_r(value)
+                var.update(sigma_hat=f"{value:g}", etar0=f"{guess:.6g}")
+            else:
+                var.update(rate_hat=f"{value:g}")
+            # steps of the run: strain at rate0 (0.05 unless the config says otherwise)
+            steps = round(strain / (float(config.get("rate0", 0.05)) * 1e-4))
+            pts.append(dict(name=f"{control}_{value:g}", control=control, value=value, phi=phi,
+                            N=N, steps=steps, var=var))
+    return pts
 
 
-def analyse(path, args):
+def lmp_args(p, plugin):
+    args = ["-in", os.path.join(HERE, "in.stress_control"), "-log", "log.lammps",
+            "-screen", "none", "-var", "plugin", plugin,
+            "-var", "packing", os.path.join(REPO, "examples", "shear", "in.packing")]
+    for k, v in p["var"].items():
+        args += ["-var", k, str(v)]
+    return args
+
+
+def fcl_of(rundir, control):
+    """F_CL from the run's log (printed by the input)."""
+    with open(os.path.join(rundir, "log.lammps")) as f:
+        for line in f:
+            if line.startswith(f"{control} control:"):
+                return float(line.split("F_CL = ")[1].split(",")[0])
+    raise RuntimeError(f"no F_CL in {rundir}/log.lammps")
+
+
+def analyse(rundir, control):
+    """Averages of one run over the second half of its strain."""
+    path, = glob.glob(os.path.join(rundir, f"{control}_*.dat"))
     data = np.loadtxt(path)
     strain, gdot, sigma, f, z = data[:, 1], data[:, 2], data[:, 3], data[:, 4], data[:, 5]
     keep = strain >= 0.5 * strain[-1]
@@ -55,8 +91,8 @@ def analyse(path, args):
     g = np.array([gdot[b].mean() for b in blocks])
     s = np.array([sigma[b].mean() for b in blocks])
     eta = s / g    # eta_f = 1
-    sem = lambda a: a.std(ddof=1) / math.sqrt(len(a))
-    fcl = args.FCL_of(path)
+    sem = lambda a: a.std(ddof=1) / math.sqrt(len(a))    # noqa: E731
+    fcl = fcl_of(rundir, control)
     gdot0 = fcl / (1.5 * math.pi)
     return dict(sigma_hat=s.mean() / fcl, sigma_hat_err=sem(s) / fcl,
                 rate_hat=g.mean() / gdot0, rate_hat_err=sem(g) / gdot0,
@@ -64,62 +100,30 @@ def analyse(path, args):
                 strain=strain[-1])
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--lmp", default=os.path.join(HERE, "../../build/lmp"))
-    p.add_argument("--plugin", default=os.path.join(HERE, "../../build/lubricateclmplugin.so"))
-    p.add_argument("--model", default=os.path.join(HERE, "../../build/lubeclm-model"))
-    p.add_argument("--N", type=int, default=300)
-    p.add_argument("--phi", type=float, default=0.56)
-    p.add_argument("--strain", type=float, default=2.5)
-    p.add_argument("--seed", type=int, default=12345)
-    p.add_argument("--stress", default="0.05,0.1,0.2,0.3,0.5,0.8,1.3,2,4,10",
-                   help="imposed sigma_xy/P* values")
-    p.add_argument("--rate", default="0.01,0.03,0.1,0.3,1", help="imposed gdot/gdot_0 values")
-    p.add_argument("--etar0", default=None,
-                   help="expected eta_r of each --stress value (default: a rough guess); only "
-                        "sets F_CL, hence the rate, St and the strain a run reaches")
-    p.add_argument("--append", action="store_true",
-                   help="merge into an existing --output (rows of the same point are replaced)")
-    p.add_argument("--jobs", type=int, default=2)
-    p.add_argument("--workdir", default=HERE)
-    p.add_argument("--output", default=os.path.join(HERE, "sweep.csv"))
-    args = p.parse_args()
-    args.lmp, args.plugin = os.path.abspath(args.lmp), os.path.abspath(args.plugin)
-
-    def fcl_of(path):
-        # F_CL from the run's log (printed by the input)
-        name = os.path.basename(path)
-        control, _, sig, rate = name[:-4].split("_")
-        log = os.path.join(args.workdir, f"log.{control}_{float(sig if control == 'stress' else rate):g}")
-        for line in open(log):
-            if line.startswith(f"{control} control:"):
-                return float(line.split("F_CL = ")[1].split(",")[0])
-        raise RuntimeError(f"no F_CL in {log}")
-    args.FCL_of = fcl_of
-
-    stress = [float(v) for v in args.stress.split(",") if v]
-    guesses = [float(v) for v in args.etar0.split(",")] if args.etar0 else [None] * len(stress)
-    if len(guesses) != len(stress):
-        p.error("--etar0 needs one value per --stress value")
-    points = [("stress", v, g) for v, g in zip(stress, guesses)] + \
-             [("rate", float(v), None) for v in args.rate.split(",") if v]
-    rows = []
-    if args.append and os.path.exists(args.output):
-        new = {(c, v) for c, v, _ in points}
-        rows = [r for r in csv.DictReader(open(args.output))
-                if (r["control"], float(r["imposed"])) not in new]
-    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        for control, value, result in pool.map(lambda cvg: run_point(args, *cvg), points):
-            rows.append(dict(control=control, phi=args.phi, imposed=value, **result))
-            print(control, value, {k: round(v, 5) for k, v in result.items()}, flush=True)
-    rows.sort(key=lambda r: (r["control"] != "stress", float(r["imposed"])))
-    with open(args.output, "w", newline="") as out:
-        writer = csv.DictWriter(out, fieldnames=list(rows[0].keys()))
+def write_csv(rows, path):
+    rows = sorted(rows, key=lambda r: (r["control"] != "stress", float(r["imposed"])))
+    with open(path, "w", newline="") as out:
+        writer = csv.DictWriter(out, fieldnames=COLUMNS)
         writer.writeheader()
         writer.writerows(rows)
-    subprocess.run(["/usr/bin/python3", os.path.join(HERE, "plot_sweep.py"), args.output,
-                    "--model", args.model, "--phi", str(args.phi)], check=True)
+
+
+def main():
+    import yaml
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--config", default=os.path.join(HERE, "config", "phi0.56.yaml"))
+    p.add_argument("--analyse", metavar="RUNDIR")
+    args = p.parse_args()
+    if args.analyse:
+        control = os.path.basename(os.path.normpath(args.analyse)).split("_")[0]
+        for k, v in analyse(args.analyse, control).items():
+            print(f"{k:14s} {v:.6g}")
+        return
+    with open(args.config) as f:
+        for pt in points_of(yaml.safe_load(f)):
+            print(f"{pt['name']:14s} {pt['steps']:8d} steps  " +
+                  " ".join(f"{k}={v}" for k, v in pt["var"].items()))
 
 
 if __name__ == "__main__":

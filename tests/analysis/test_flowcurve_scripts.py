@@ -1,18 +1,22 @@
 #!/usr/bin/python3
 # The flow-curve study's scripts (examples/flowcurve): block averages of known
-# series, a summary that recovers the parameters of synthetic output files, and a
-# sweep that skips finished points and restarts partial ones (with a stand-in lmp).
+# series, a summary that recovers the parameters of synthetic output files, the CSV's
+# columns, and the workflow skipping finished points and restarting partial ones (with a
+# stand-in lmp).
 #   usage: test_flowcurve_scripts.py <examples/flowcurve folder>
 
 import json
 import os
+import re
+import subprocess
 import sys
 import tempfile
 
 import numpy as np
 
-sys.path.insert(0, sys.argv[1])
-import run_study  # noqa: E402
+FLOWCURVE = os.path.abspath(sys.argv[1])
+sys.path.insert(0, FLOWCURVE)
+import study  # noqa: E402
 import summarize  # noqa: E402
 
 
@@ -60,17 +64,28 @@ def test_summarize(folder):
 
 
 def test_resume(folder):
-    # a stand-in for lmp: writes a finished log, and counts its invocations
+    """The workflow (Snakefile, make_study.sh) with a stand-in lmp that writes a finished
+    log and counts its invocations: an interrupted study (one point finished, one
+    partial) runs every other point once, the partial one again from an empty folder,
+    and a second invocation runs nothing."""
     fake = os.path.join(folder, "fake_lmp")
     calls = os.path.join(folder, "calls")
     with open(fake, "w") as f:
-        f.write(f"#!/bin/sh\necho run >> {calls}\necho 'Total wall time: 0:00:01' > log.lammps\n")
+        f.write(f"#!/bin/sh\necho run >> {calls}\n"
+                "printf 'LAMMPS (fake)\\nTotal wall time: 0:00:01\\n' > log.lammps\n")
     os.chmod(fake, 0o755)
-    study = dict(N=10, strain=3.0, discard=1.0, seeds=[1, 2], phis={"a": [0.5], "b": [], "c": []},
-                 limit_phis=[], hmax=[])
-    pts = run_study.points_of(study, ["a"], run_study.read_sets(run_study.PARAMS))
+    config = dict(study="resume", N=10, strain=3.0, discard=1.0, seeds=[1, 2],
+                  rates=dict(a=[0.01, 0.03, 0.1, 0.3, 1.0]), phis=dict(a=[0.5]), only=["a"])
+    pts = study.points_of(study.study_of(config))
     assert len(pts) == 10, len(pts)    # 5 rates x 2 seeds
-    runs = os.path.join(folder, "runs")
+    # the regime (a) points vary F_CL at St = 0.05: gdot/gdot_0 = 1.5 pi eta_f gdot / F_CL
+    for p in pts:
+        assert p["var"]["gdot"] == "0.05"
+        assert abs(1.5 * np.pi * 0.05 / float(p["var"]["fcl"]) - p["rate"]) < 1e-12
+    cfg = os.path.join(folder, "resume.yaml")
+    with open(cfg, "w") as f:
+        json.dump(config, f)    # JSON is YAML
+    runs = os.path.join(folder, "runs_resume")
     # an interrupted study: one point finished, one partial (folder without done.json)
     os.makedirs(os.path.join(runs, pts[0]["name"]))
     with open(os.path.join(runs, pts[0]["name"], "done.json"), "w") as f:
@@ -78,16 +93,43 @@ def test_resume(folder):
     os.makedirs(os.path.join(runs, pts[1]["name"]))
     with open(os.path.join(runs, pts[1]["name"], "stale"), "w") as f:
         f.write("left by the interrupted run")
-    failed = run_study.run_all(pts, runs, 2, fake, "plugin.so", 0)
-    assert failed == [], failed
+
+    def snakemake():
+        cmd = ["snakemake", "points", "--snakefile", os.path.join(FLOWCURVE, "Snakefile"),
+               "--directory", folder, "--configfile", cfg, "--jobs", "2", "--rerun-triggers",
+               "mtime", "--rerun-incomplete", "--quiet", "rules",
+               "--config", f"lmp={fake}", "plugin=plugin.so", "nice=0"]
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        assert r.returncode == 0, r.stdout + r.stderr
+        return r.stdout + r.stderr
+
+    out = snakemake()
     with open(calls) as f:
-        assert len(f.readlines()) == 9    # all but the finished point, the partial one again
+        assert len(f.readlines()) == 9, out    # all but the finished point, the partial one again
     assert not os.path.exists(os.path.join(runs, pts[1]["name"], "stale"))
     assert all(os.path.exists(os.path.join(runs, p["name"], "done.json")) for p in pts)
-    # the regime (a) points vary F_CL at St = 0.05: gdot/gdot_0 = 1.5 pi eta_f gdot / F_CL
-    for p in pts:
-        assert p["var"]["gdot"] == "0.05"
-        assert abs(1.5 * np.pi * 0.05 / float(p["var"]["fcl"]) - p["rate"]) < 1e-12
+    with open(os.path.join(runs, pts[2]["name"], "done.json")) as f:
+        done = json.load(f)
+    assert done["lammps_version"] == "fake" and done["plugin_version"] == "0.1.0", done
+    assert re.search(r"\[ *\d+/10\] a_phi0.5_rate.* \| ETA ", out), out
+    out = snakemake()
+    assert "Nothing to be done" in out, out
+    with open(calls) as f:
+        assert len(f.readlines()) == 9    # nothing rerun
+
+
+def test_csv_format(folder):
+    """rows_of/write_csv keep the columns of results_reduced.csv, in its order."""
+    with open(os.path.join(FLOWCURVE, "results_reduced.csv")) as f:
+        header = f.readline().strip().split(",")
+    config = dict(study="fmt", N=10, strain=3.0, discard=1.0, seeds=[1], rates=dict(a=[0.01]),
+                  phis=dict(a=[0.5]), only=["a"])
+    p = study.points_of(study.study_of(config))[0]
+    summary = {k: [1.0, 0.1] for k in summarize.SERIES + ["D_x", "xi"]}
+    path = os.path.join(folder, "x.csv")
+    study.write_csv(study.rows_of([dict(point=p, wall_seconds=36.0, summary=summary)]), path)
+    with open(path) as f:
+        assert f.readline().strip().split(",") == header
 
 
 def main():
@@ -95,8 +137,10 @@ def main():
     with tempfile.TemporaryDirectory() as d:
         test_summarize(d)
     with tempfile.TemporaryDirectory() as d:
+        test_csv_format(d)
+    with tempfile.TemporaryDirectory() as d:
         test_resume(d)
-    print("flow-curve scripts: block averages, summary and resume OK")
+    print("flow-curve scripts: block averages, summary, CSV columns and workflow resume OK")
 
 
 if __name__ == "__main__":

@@ -1,0 +1,218 @@
+#!/usr/bin/python3
+# lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
+# GPL-2.0, like LAMMPS.
+"""The points of the flow-curve study and their summary: what only this project knows.
+The sweep itself (which point runs where, resume, Slurm) is the Snakemake workflow of
+this folder (Snakefile; the study sizes in config/ci.yaml, reduced.yaml, full.yaml).
+
+Points: phi x gdot/gdot_0 x seed in the seed's three regimes, plus the h_max
+sensitivity points and the 2D-constraint runs. Each is `lmp -in in.flowcurve` (or
+../constraint2d/in.constraint2d) in RUNS/<point>/. The CSV has one row per
+(regime, phi, rate, hmax), the seeds of a point combined:
+
+    regime set phi gdot_over_gdot0 St hmax N seeds strain discard
+    eta_r eta_fluid eta_contact eta_cn eta_ct P Z_fl Z_fr f A12_fl A12_fr D_x xi
+    (each with a _se column), max_overlap, core_hours_per_strain
+
+Standard errors: over seeds (spread / sqrt(n)) when there are 3 or more, else the
+block-averaging errors combined.
+
+    study.py --config config/reduced.yaml [--speed 3]    # list the points and their cost
+"""
+
+import argparse
+import csv
+import math
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, HERE)
+import summarize  # noqa: E402
+
+PARAMS = os.path.join(REPO, "potentials", "ness_sun_2016.clm")
+ETA_F = 1.0      # pair_style lubricate/clm 1.0 in the inputs; d = rho = 1
+GDOT_A = 0.05    # regime (a): St fixed, F_CL varied
+
+# the three regimes of the seed: the set of PARAMS and its timestep (the swept rates are
+# in the study's config: rates: {a: [...], b: [...], c: [...]})
+REGIMES = {
+    "a": dict(set="viscous", dt=1e-4),        # gdot/gdot_0 0.01-1 through F_CL, St 0.05
+    "b": dict(set="onset_st1", dt=1e-4),      # St 0.1-10
+    "c": dict(set="onset_st300", dt=3e-7),    # St 30-1000
+}
+
+COLUMNS = summarize.SERIES[:-1] + ["D_x", "xi"]
+
+
+def study_of(config):
+    """The study settings of a workflow config (YAML), numbers made float/int."""
+    fl = lambda xs: [float(x) for x in xs]    # noqa: E731 (YAML reads 3e-6 as a string)
+    c2d = config.get("constraint2d") or {}
+    return dict(name=str(config["study"]), N=int(config["N"]), strain=float(config["strain"]),
+                discard=float(config["discard"]), seeds=[int(s) for s in config["seeds"]],
+                rates={k: fl(config["rates"].get(k, [])) for k in REGIMES},
+                phis={k: fl(config["phis"].get(k, [])) for k in REGIMES},
+                limit_phis=fl(config.get("limit_phis", [])), hmax=fl(config.get("hmax", [])),
+                only=list(config.get("only", ["a", "b", "c", "hmax", "constraint2d"])),
+                constraint2d=dict(t1=float(c2d.get("t1", 1.0)), t2=float(c2d.get("t2", 2.0)),
+                                  strain=float(c2d.get("strain", 3.0)),
+                                  nout=int(c2d.get("nout", 1000))))
+
+
+def read_sets(path=PARAMS):
+    """{set: (kn, kt, mu, F_CL)} of a lubricate/clm parameter file."""
+    sets = {}
+    with open(path) as f:
+        for line in f:
+            words = line.split("#")[0].split()
+            if len(words) == 5:
+                sets[words[0]] = tuple(float(w) for w in words[1:])
+    return sets
+
+
+def fmt(x):
+    return ("%.6g" % x)
+
+
+def flow_point(regime, phi, rate, seed, study, sets, hmax=0.05):
+    r = REGIMES[regime]
+    fcl_set = sets[r["set"]][3]
+    gdot0 = fcl_set / (1.5 * math.pi * ETA_F)
+    if regime == "a":
+        gdot, fcl = GDOT_A, 1.5 * math.pi * ETA_F * GDOT_A / rate
+    else:
+        gdot, fcl = rate * gdot0, -1.0
+    steps = round(study["strain"] / (gdot * r["dt"]))
+    nout = max(10, 10 * round(0.01 / (gdot * r["dt"]) / 10))    # a line every strain ~0.01
+    name = f"{regime}_phi{fmt(phi)}_rate{fmt(rate)}" + (f"_hmax{fmt(hmax)}" if hmax != 0.05 else "") \
+        + f"_seed{seed}"
+    var = dict(set=r["set"], gdot=fmt(gdot), fcl=repr(fcl), phi=fmt(phi), N=study["N"],
+               seed=seed, strain=study["strain"], dt=r["dt"], nout=nout, hmax=hmax,
+               vcorr=1 if hmax == 0.05 else 0)    # c(r)'s ghost cut-off is set for the skin 0.1
+    return dict(name=name, kind="flow", regime=regime, set=r["set"], phi=phi, rate=rate,
+                St=gdot / ETA_F, hmax=hmax, seed=seed, N=study["N"], strain=study["strain"],
+                discard=study["discard"], steps=steps, input="flowcurve/in.flowcurve", var=var)
+
+
+def points_of(study, sets=None):
+    """The points in the order they run: cheap and figure-critical first (regimes c and
+    b, the 2D constraint, then regime a at its two limits, its intermediate rates, and
+    the h_max points), so that a study stopped early still has every figure."""
+    sets = sets or read_sets()
+    only = study["only"]
+    pts = []
+    for regime in "cb":
+        if regime in only:
+            pts += [flow_point(regime, phi, rate, seed, study, sets)
+                    for phi in study["phis"][regime] for rate in study["rates"][regime]
+                    for seed in study["seeds"]]
+    if "constraint2d" in only:
+        # with the set's friction, and the frictionless control (mu = 0)
+        c2d = study["constraint2d"]
+        for name, mu in (("constraint2d", 1.0), ("constraint2d_mu0", 0.0)):
+            var = dict(N=study["N"], mu=mu, tag=name)
+            if (c2d["t1"], c2d["t2"], c2d["strain"], c2d["nout"]) != (1.0, 2.0, 3.0, 1000):
+                var.update(t1=c2d["t1"], t2=c2d["t2"], strain=c2d["strain"], nout=c2d["nout"])
+            pts.append(dict(name=name, kind="constraint2d", N=study["N"], seed=1,
+                            steps=round(c2d["strain"] / (GDOT_A * 1e-4)),
+                            input="constraint2d/in.constraint2d", var=var))
+    if "a" in only:
+        rates = study["rates"]["a"]
+        limits = [rates[0], rates[-1]] if len(rates) > 1 else rates
+        pts += [flow_point("a", phi, rate, seed, study, sets)
+                for phi in study["phis"]["a"] + study["limit_phis"] for rate in limits
+                for seed in study["seeds"]]
+        pts += [flow_point("a", phi, rate, seed, study, sets)
+                for phi in study["phis"]["a"] for rate in rates[1:-1] for seed in study["seeds"]]
+    if "hmax" in only and study["rates"]["a"]:
+        rates = study["rates"]["a"]
+        pts += [flow_point("a", 0.55, rate, seed, study, sets, hmax=h)
+                for h in study["hmax"] for rate in sorted({rates[0], rates[-1]})
+                for seed in study["seeds"]]
+    return pts
+
+
+def lmp_args(p, plugin):
+    """The LAMMPS command-line arguments of a point (after the lmp binary)."""
+    args = ["-in", os.path.join(REPO, "examples", p["input"]), "-log", "log.lammps",
+            "-screen", "none", "-var", "exdir", os.path.join(REPO, "examples"),
+            "-var", "plugin", plugin, "-var", "params", PARAMS]
+    if p["kind"] == "flow":
+        args += ["-var", "tag", "point"]
+    for k, v in p["var"].items():
+        args += ["-var", k, str(v)]
+    return args
+
+
+def summary_of(rundir, p, wall):
+    """The per-point summary the CSV is made of: summarize.py's averages and the wall time."""
+    s = summarize.summarize(rundir, "point", p["discard"])
+    return dict(point=p, wall_seconds=wall,
+                summary={k: [float(m), float(e)] for k, (m, e) in s.items()})
+
+
+def rows_of(summaries):
+    """CSV rows: the seeds of each (regime, phi, rate, hmax) combined. summaries: the
+    dicts of summary_of() of the finished flow points."""
+    groups = {}
+    for item in summaries:
+        p = item["point"]
+        key = (p["regime"], p["phi"], p["rate"], p["hmax"])
+        s = {k: tuple(v) for k, v in item["summary"].items()}
+        groups.setdefault(key, []).append((p, s, item["wall_seconds"]))
+    rows = []
+    for key in sorted(groups):
+        items = sorted(groups[key], key=lambda t: t[0]["seed"])
+        p = items[0][0]
+        row = dict(regime=p["regime"], set=p["set"], phi=p["phi"], gdot_over_gdot0=p["rate"],
+                   St=p["St"], hmax=p["hmax"], N=p["N"], seeds=len(items), strain=p["strain"],
+                   discard=p["discard"])
+        for c in COLUMNS:
+            means = [s[c][0] for _, s, _ in items]
+            ses = [s[c][1] for _, s, _ in items]
+            n = len(items)
+            mean = sum(means) / n
+            if n >= 3:
+                se = (sum((m - mean) ** 2 for m in means) / (n - 1)) ** 0.5 / n ** 0.5
+            else:
+                se = sum(e * e for e in ses) ** 0.5 / n
+            row[c], row[c + "_se"] = mean, se
+        row["max_overlap"] = max(s["max_overlap"][0] for _, s, _ in items)
+        row["core_hours_per_strain"] = sum(w for _, _, w in items) / len(items) / 3600 / p["strain"]
+        rows.append(row)
+    return rows
+
+
+def write_csv(rows, path):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (("%.6g" % v) if isinstance(v, float) else v) for k, v in r.items()})
+
+
+def main():
+    import yaml
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--config", default=os.path.join(HERE, "config", "reduced.yaml"))
+    ap.add_argument("--speed", type=float, default=3.0,
+                    help="Matom-step/s of one core, for the core-hours (default 3)")
+    args = ap.parse_args()
+    with open(args.config) as f:
+        study = study_of(yaml.safe_load(f))
+    pts = points_of(study)
+    hours = lambda n: n / (args.speed * 1e6) / 3600    # noqa: E731
+    for p in pts:
+        cost = p["N"] * p["steps"]
+        print(f"{p['name']:40s} {p['steps']:9d} steps  {cost:.3g} atom-steps  "
+              f"{hours(cost):.3g} core-h ({hours(cost) / p.get('strain', 3.0):.3g} per strain)")
+    total = sum(p["N"] * p["steps"] for p in pts)
+    print(f"{len(pts)} points, {total:.3g} atom-steps, {hours(total):.4g} core-hours at "
+          f"{args.speed} Matom-step/s")
+
+
+if __name__ == "__main__":
+    main()

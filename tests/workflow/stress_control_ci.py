@@ -1,0 +1,55 @@
+#!/usr/bin/python3
+# The stress-control sweep's workflow (examples/stress_control/Snakefile) at its CI size
+# (config/ci.yaml: one imposed-stress and one imposed-rate point, N = 300, strain 0.05),
+# in a temporary folder: the CSV has sweep.csv's columns and one row per point, with the
+# imposed stress held and the imposed rate exact; the PNG and provenance exist; a second
+# invocation reruns nothing.
+#   usage: stress_control_ci.py --lmp LMP --plugin PLUGIN --model LUBECLM_MODEL
+import argparse
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SC = os.path.abspath(os.path.join(HERE, "..", "..", "examples", "stress_control"))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--lmp", required=True)
+    ap.add_argument("--plugin", required=True)
+    ap.add_argument("--model", required=True)
+    args = ap.parse_args()
+    with tempfile.TemporaryDirectory() as work:
+        cmd = ["snakemake", "--snakefile", os.path.join(SC, "Snakefile"), "--directory", work,
+               "--configfile", os.path.join(SC, "config", "ci.yaml"), "--jobs", "2",
+               "--rerun-triggers", "mtime", "--quiet", "rules",
+               "--config", f"lmp={args.lmp}", f"plugin={args.plugin}", f"model={args.model}"]
+        for attempt in (1, 2):
+            r = subprocess.run(cmd, capture_output=True, text=True)
+            out = r.stdout + r.stderr
+            if r.returncode != 0:
+                sys.exit(f"snakemake failed:\n{out}")
+            if attempt == 2 and "Nothing to be done" not in out:
+                sys.exit(f"the second invocation ran jobs:\n{out}")
+        with open(os.path.join(SC, "sweep.csv")) as f:
+            header = next(csv.reader(f))
+        with open(os.path.join(work, "sweep_ci.csv")) as f:
+            rows = list(csv.DictReader(f))
+        assert list(rows[0]) == header, (list(rows[0]), header)
+        assert [r["control"] for r in rows] == ["stress", "rate"], rows
+        stress, rate = rows
+        assert abs(float(stress["sigma_hat"]) / 2.0 - 1.0) < 0.2, stress    # imposed 2
+        assert abs(float(rate["rate_hat"]) - 1.0) < 1e-9, rate              # imposed 1
+        for f in ("sweep_ci.png", "sweep_ci.provenance.txt"):
+            assert os.path.getsize(os.path.join(work, f)) > 0, f
+        with open(os.path.join(work, "sweep_ci.provenance.txt")) as f:
+            text = f.read()
+        assert "plugin version: 0.1.0" in text and "git revision: " in text, text
+    print("stress-control workflow (CI size): CSV, PNG, provenance and resume OK")
+
+
+if __name__ == "__main__":
+    main()
