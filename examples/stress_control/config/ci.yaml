@@ -1,10 +1,10 @@
-# A CI-size sweep (tests/workflow): one stress and one rate point of N = 300, strain 0.05.
+# A CI-size sweep (tests/workflow): one stress and one rate point of N = 300, strain 0.1.
 name: ci
 output: sweep_ci.csv
 N: 300
 phi: 0.56
 seed: 12345
-strain: 0.05
+strain: 0.1
 stress:
   - {value: 2}
 rate: [1]
