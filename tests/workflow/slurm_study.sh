@@ -183,5 +183,23 @@ for a, b in zip(*rows):
 print(f"CSV of the Slurm run == CSV of the local run ({len(rows[0])} rows, "
       f"{len(rows[0][0]) - 1} columns compared)")
 EOF
+
+# ---------------------------------------------------------------- the large-run job script
+phase "examples/large/job.slurm through sbatch (2 ranks, N = 2000, 100 steps)"
+large=$work/large
+mkdir -p "$large"
+# the packing on one rank here (2 ranks of 1000 spheres on a busy 2-core machine spend
+# their 6000 packing steps waiting for each other), the sheared run through the job script
+OMP_NUM_THREADS=1 nice -n 10 "$lmp" -in "$repo/examples/large/in.large" -var N 2000 \
+  -var save "$large/pack.data" -var plugin "$plugin" -var packing "$repo/examples/shear/in.packing" \
+  -log "$large/log.pack" -screen none || fail "in.large: packing"
+sbatch --wait --parsable -N 1 -n 2 --ntasks-per-node=2 -c 1 -t 10 -p compute -D "$large" \
+  -o "$large/large.%j.out" \
+  --export="ALL,REPO=$repo,LMP=$lmp,PLUGIN=$plugin,DATA=$large/pack.data,STEPS=100" \
+  "$repo/examples/large/job.slurm" > "$large/sbatch.out" 2>&1 \
+  || { cat "$large/sbatch.out" "$large"/large.*.out; fail "job.slurm"; }
+grep -q "Loop time of .* on 2 procs for 100 steps with 2000 atoms" "$large"/log.large.* \
+  || { cat "$large"/large.*.out; tail -20 "$large"/log.large.*; fail "job.slurm: no 2-rank run"; }
+echo "job.slurm: $(grep -h '^Loop time' "$large"/log.large.* | tail -1)"
 phase "all checks passed"
 echo "1 passed, 0 failed"
