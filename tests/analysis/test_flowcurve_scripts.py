@@ -119,9 +119,13 @@ def test_resume(folder):
 
 
 def test_csv_format(folder):
-    """rows_of/write_csv keep the columns of results_reduced.csv, in its order."""
-    with open(os.path.join(FLOWCURVE, "results_reduced.csv")) as f:
-        header = f.readline().strip().split(",")
+    """rows_of/write_csv write the columns of results_STUDY.csv in their order: the point,
+    then each quantity of summarize.py (max_overlap aside) with its error, D_x, xi,
+    max_overlap and core_hours_per_strain (study.py's docstring)."""
+    quantities = summarize.SERIES[:-1] + ["D_x", "xi"]
+    header = (["regime", "set", "phi", "gdot_over_gdot0", "St", "hmax", "N", "seeds", "strain",
+               "discard"] + [c for q in quantities for c in (q, q + "_se")]
+              + ["max_overlap", "core_hours_per_strain"])
     config = dict(study="fmt", N=10, strain=3.0, discard=1.0, seeds=[1], rates=dict(a=[0.01]),
                   phis=dict(a=[0.5]), only=["a"])
     p = study.points_of(study.study_of(config))[0]
@@ -130,6 +134,9 @@ def test_csv_format(folder):
     study.write_csv(study.rows_of([dict(point=p, wall_seconds=36.0, summary=summary)]), path)
     with open(path) as f:
         assert f.readline().strip().split(",") == header
+        row = f.readline().strip().split(",")
+    assert row[:10] == ["a", "viscous", "0.5", "0.01", "0.05", "0.05", "10", "1", "3", "1"], row
+    assert row[-1] == "%.6g" % (36.0 / 3600 / 3.0), row
 
 
 def main():
