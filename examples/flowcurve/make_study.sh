@@ -19,8 +19,11 @@ case "$study" in
 esac
 command -v snakemake >/dev/null || { echo "$0: snakemake not found (scripts/install-deps.sh installs it)" >&2; exit 1; }
 export CLM_STUDY_START=${CLM_STUDY_START:-$(date +%s)}
-# 2 jobs on 2 cores; only a missing output makes a rule run (not a changed Snakefile or
-# parameter), so finished points stay finished; a point that fails does not stop the others
+# 2 jobs on 2 cores (with a --profile, the profile's number of cluster jobs); only a
+# missing output makes a rule run (not a changed Snakefile or parameter), so finished
+# points stay finished; a point that fails does not stop the others
+jobs=(--jobs 2)
+for a in "$@"; do case "$a" in --profile|--profile=*) jobs=() ;; esac; done
 exec snakemake --snakefile "$here/Snakefile" --directory "$here" \
-  --configfile "$here/config/$study.yaml" --jobs 2 \
+  --configfile "$here/config/$study.yaml" "${jobs[@]}" \
   --rerun-triggers mtime --rerun-incomplete --keep-going --quiet rules "$@"
