@@ -49,9 +49,15 @@ mkdir -p "$work"
 S=$work/slurm    # the Slurm's own folder: config, state, spool, logs, pid files, munge
 mkdir -p "$S/state" "$S/spool" "$S/munge"
 started_pids=()
+cancel_jobs() {    # jobs of this Slurm only (SLURM_CONF), before its daemons stop
+  [ -n "${SLURM_CONF:-}" ] && [ -e "$SLURM_CONF" ] || return 0
+  scancel --full --quiet -u root 2>/dev/null || true
+  for _ in $(seq 50); do [ -z "$(squeue -h 2>/dev/null)" ] && break; sleep 0.2; done
+}
 stop_daemons() {
   # stop what this test started, by PID, in reverse order (slurmd, slurmctld, munged)
   local i pid
+  cancel_jobs
   for ((i = ${#started_pids[@]} - 1; i >= 0; i--)); do
     pid=${started_pids[i]}
     kill -TERM "$pid" 2>/dev/null || continue
@@ -63,6 +69,20 @@ stop_daemons() {
 }
 trap stop_daemons EXIT
 trap 'exit 130' INT TERM
+# A watchdog in a session of its own: if this script dies without running its EXIT trap
+# (SIGKILL, e.g. at ctest's timeout), it cancels the jobs and stops the daemons of $S, by
+# the PIDs of their pid files (only processes whose command line names $S).
+setsid bash -c '
+  parent=$1 S=$2
+  while kill -0 "$parent" 2>/dev/null; do sleep 2; done
+  [ -e "$S/slurm.conf" ] || exit 0
+  export SLURM_CONF=$S/slurm.conf PATH=$PATH:/usr/sbin
+  scancel --full --quiet -u root 2>/dev/null; sleep 3
+  for f in slurmd.pid slurmctld.pid munge/munged.pid; do
+    pid=$(cat "$S/$f" 2>/dev/null) || continue
+    tr "\0" " " < "/proc/$pid/cmdline" 2>/dev/null | grep -qF "$S" && kill -TERM "$pid"
+    sleep 1
+  done' watchdog $$ "$S" > /dev/null 2>&1 < /dev/null &
 
 # ---------------------------------------------------------------- local run, resume
 phase "local run: make_study.sh ci"
