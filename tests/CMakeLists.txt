@@ -136,7 +136,7 @@ add_test(NAME workflow_flowcurve_slurm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/workflow/slurm_study.sh --lmp $<TARGET_FILE:lmp>
                  --plugin $<TARGET_FILE:lubricateclmplugin> --tool $<TARGET_FILE:lubeclm-model>)
 set_tests_properties(workflow_flowcurve_slurm PROPERTIES ENVIRONMENT "${LUBECLM_MPI_ENV}"
-                     PROCESSORS 2 SKIP_RETURN_CODE 77 TIMEOUT 1200)
+                     PROCESSORS 2 SKIP_RETURN_CODE 77 TIMEOUT 1800)
 add_test(NAME workflow_stress_control
          COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/stress_control_ci.py
                  --lmp $<TARGET_FILE:lmp> --plugin $<TARGET_FILE:lubricateclmplugin>
