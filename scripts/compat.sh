@@ -114,4 +114,5 @@ example() {
 substep "main example, mpirun -np 2 $prefix/bin/lmp" example
 
 # 4. the test suite with that LAMMPS
-substep "test suite of the plugin-only build" ctest --test-dir "$dir/plugin" --output-on-failure
+# (the workflow tests, Snakemake and Slurm: the studies' plumbing, not the plugin, run once, in build/)
+substep "test suite of the plugin-only build" ctest --test-dir "$dir/plugin" --output-on-failure -E '^workflow_'
