@@ -14,10 +14,8 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 study=${1:-reduced}
 shift || true
-case "$study" in
-  ci|reduced|full) ;;
-  *) echo "usage: $0 [ci|reduced|full] [snakemake options...]" >&2; exit 2 ;;
-esac
+# a study is a config file: config/ci.yaml, reduced.yaml, full.yaml
+[ -f "$here/config/$study.yaml" ] || { echo "usage: $0 [ci|reduced|full] [snakemake options...]" >&2; exit 2; }
 command -v snakemake >/dev/null || { echo "$0: snakemake not found (scripts/install-deps.sh installs it)" >&2; exit 1; }
 export CLM_STUDY_START=${CLM_STUDY_START:-$(date +%s)}
 # 2 jobs on 2 cores (with a --profile, the profile's number of cluster jobs); only a

@@ -1,6 +1,6 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
 # lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-# GPL-2.0, like LAMMPS.
 """The points of the flow-curve study and their summary: what only this project knows.
 The sweep itself (which point runs where, resume, Slurm) is the Snakemake workflow of
 this folder (Snakefile; the study sizes in config/ci.yaml, reduced.yaml, full.yaml).

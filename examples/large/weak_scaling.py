@@ -1,6 +1,6 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
 # lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-# GPL-2.0, like LAMMPS.
 """Weak scaling of in.large on this machine: N per rank fixed (one packing of N0 spheres,
 replicated rx = ranks times along x, processors grid ranks x 1 x 1, so each rank starts
 with the same subdomain), short runs, LAMMPS's timing breakdown per rank count.

@@ -1,9 +1,9 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
 # lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-# GPL-2.0, like LAMMPS.
 """Provenance of a study, shared by the workflows (examples/*/Snakefile): the git
 revision of the checkout, the LAMMPS version of the binary, the plugin version (the
-CMake project version of CMakeLists.txt: the plugin has no version of its own) and
+file VERSION) and
 a record file written beside a study's CSV.
 
     provenance.py [--lmp build/lmp]      # prints the three versions
@@ -21,10 +21,14 @@ REPO = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), 
 
 
 def plugin_version(repo=REPO):
-    """The VERSION of project(lubricate_clm VERSION x.y.z ...) in CMakeLists.txt."""
-    with open(os.path.join(repo, "CMakeLists.txt")) as f:
-        m = re.search(r"project\s*\(\s*lubricate_clm\s+VERSION\s+([0-9][0-9.]*)", f.read())
-    return m.group(1) if m else "unknown"
+    """The plugin's version: the file VERSION of the checkout (what the plugin prints when
+    it loads and CMakeLists.txt builds with)."""
+    try:
+        with open(os.path.join(repo, "VERSION")) as f:
+            v = f.read().strip()
+    except OSError:
+        return "unknown"
+    return v if re.match(r"^[0-9][0-9.]*$", v) else "unknown"
 
 
 def git_revision(repo=REPO):
@@ -72,7 +76,7 @@ def write(path, study, lmp, points, extra=()):
     lines = [f"study: {study}",
              f"git revision: {git_revision()}",
              f"LAMMPS version: {lammps_version(lmp)} ({lmp})",
-             f"plugin version: {plugin_version()} (lubricate/clm, CMake project version)",
+             f"plugin version: {plugin_version()} (lubricate/clm, file VERSION)",
              f"written: {time.strftime('%Y-%m-%d %H:%M:%S UTC', time.gmtime())} on "
              f"{socket.gethostname()}"]
     lines += list(extra)

@@ -1,6 +1,6 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
 # lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-# GPL-2.0, like LAMMPS.
 """Run one point of a study (one LAMMPS run) for the workflows (examples/*/Snakefile).
 
     run_point.py --dir RUNS/NAME [--ranks 1] [--nice 10] [--cost ATOM_STEPS]

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only
 # The flow-curve workflow's CI-size study (examples/flowcurve/config/ci.yaml), run twice:
 # on this machine (examples/flowcurve/make_study.sh ci, snakemake -j 2), then through a
 # real Slurm through the repository's profile (examples/workflow/slurm: every point is an

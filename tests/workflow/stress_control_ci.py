@@ -1,4 +1,5 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
 # The stress-control sweep's workflow (examples/stress_control/Snakefile) at its CI size
 # (config/ci.yaml: one imposed-stress and one imposed-rate point, N = 300, strain 0.1),
 # in a temporary folder: the CSV has sweep.csv's columns and one row per point, the

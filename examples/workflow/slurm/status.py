@@ -1,6 +1,6 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
 # lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-# GPL-2.0, like LAMMPS.
 """Snakemake cluster-status command of the Slurm profile: prints running, success or
 failed for a Slurm job id. Asks squeue first (queued and running jobs), then scontrol
 (jobs finished within MinJobAge), then sacct (where accounting is enabled); a job none
