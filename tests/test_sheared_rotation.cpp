@@ -69,9 +69,11 @@ Spin sheared_spin(double phi, const std::string &law, double strain_first, doubl
   for (int b = 0; b < 10; b++) {
     lmp.run("run " + std::to_string(block) + " post no");
     for (int k = 0; k < 3; k++) {
-      const double v = *static_cast<double *>(
+      // a global vector element of a fix comes back in a buffer the caller frees
+      auto *value = static_cast<double *>(
           lammps_extract_fix(lmp.handle(), "avg", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR, k, 0));
-      (k == 0 ? om : k == 1 ? sxy : asym).push_back(v);
+      (k == 0 ? om : k == 1 ? sxy : asym).push_back(*value);
+      lammps_free(value);
     }
   }
   return {block_mean(om), block_mean(sxy), block_mean(asym)};
