@@ -6,14 +6,17 @@ find_package(GTest REQUIRED)
 add_executable(test_kernels test_kernels.cpp)
 target_link_libraries(test_kernels PRIVATE lubeclm_kernels GTest::gtest_main)
 add_test(NAME kernels COMMAND test_kernels)
+set_tests_properties(kernels PROPERTIES LABELS unit TIMEOUT 120)
 # the pair's 12x12 resistance matrix (eigenvalues with GSL)
 find_package(GSL REQUIRED)
 add_executable(test_pair_resistance test_pair_resistance.cpp)
 target_link_libraries(test_pair_resistance PRIVATE lubeclm_kernels GSL::gsl GTest::gtest_main)
 add_test(NAME pair_resistance COMMAND test_pair_resistance)
+set_tests_properties(pair_resistance PROPERTIES LABELS unit TIMEOUT 120)
 add_executable(test_stress_controller test_stress_controller.cpp)
 target_link_libraries(test_stress_controller PRIVATE lubeclm_kernels GTest::gtest_main)
 add_test(NAME stress_controller COMMAND test_stress_controller)
+set_tests_properties(stress_controller PROPERTIES LABELS unit TIMEOUT 120)
 
 # LAMMPS-backed tests share a session helper and an MPI-aware gtest main
 add_library(lubeclm_testing STATIC lammps_session.cpp mpi_gtest_main.cpp)
@@ -26,7 +29,10 @@ add_dependencies(lubeclm_testing lubricateclmplugin)
 
 set(LUBECLM_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 
-# lubeclm_lammps_test(name ranks source...)
+# lubeclm_lammps_test(name ranks source...): label "lammps"; TIMEOUT LUBECLM_LAMMPS_TIMEOUT
+# (seconds, about 5 times the slowest of these tests on 2 busy cores), so that an MPI hang
+# fails in minutes, not in ctest's default 1500 s
+set(LUBECLM_LAMMPS_TIMEOUT 900)
 function(lubeclm_lammps_test name ranks)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE lubeclm_testing lubeclm_kernels)
@@ -37,7 +43,8 @@ function(lubeclm_lammps_test name ranks)
              ${MPIEXEC_PREFLAGS} $<TARGET_FILE:${name}> ${MPIEXEC_POSTFLAGS})
   endif()
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${LUBECLM_MPI_ENV}"
-                       PROCESSORS ${ranks} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+                       PROCESSORS ${ranks} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                       LABELS lammps TIMEOUT ${LUBECLM_LAMMPS_TIMEOUT})
 endfunction()
 
 lubeclm_lammps_test(two_sphere 1 test_two_sphere.cpp)
@@ -51,6 +58,7 @@ lubeclm_lammps_test(vcorr 2 test_vcorr.cpp)
 lubeclm_lammps_test(stress_control 2 test_stress_control.cpp)
 lubeclm_lammps_test(parameter_file 1 test_parameter_file.cpp)
 lubeclm_lammps_test(decomposition 4 test_decomposition.cpp)
+lubeclm_lammps_test(stress_split 1 test_stress_split.cpp)
 
 add_subdirectory(model)
 
@@ -86,7 +94,7 @@ function(lubeclm_example_test name dir input copies)
         ${ARGN})
     add_test(NAME example_${name}_np${np} COMMAND ${LUBECLM_PYTHON} ${opts} ${run})
     set_tests_properties(example_${name}_np${np} PROPERTIES ENVIRONMENT "${LUBECLM_MPI_ENV}"
-                         PROCESSORS ${np})
+                         PROCESSORS ${np} LABELS examples TIMEOUT 600)
     list(APPEND LUBECLM_REFERENCE_WRITERS COMMAND ${CMAKE_COMMAND} -E env ${LUBECLM_MPI_ENV}
          ${LUBECLM_PYTHON} ${opts} --write ${run})
   endforeach()
@@ -113,6 +121,11 @@ foreach(control stress rate)
   lubeclm_example_test(stress_control.${control} stress_control ${stress_input} NONE
     -var control ${control} -var strain 0.01 -var N 300 -var packing ${shear_dir}/in.packing)
 endforeach()
+# the comparer flags a perturbed log (0.1 % on one column after step 0)
+add_test(NAME compare_thermo_self_test
+         COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/examples/test_compare_thermo.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/examples/compare_thermo.py ${LUBECLM_EXAMPLES})
+set_tests_properties(compare_thermo_self_test PROPERTIES LABELS unit TIMEOUT 120)
 add_custom_target(reference_logs ${LUBECLM_REFERENCE_WRITERS}
   COMMENT "Rewriting the examples' reference logs" VERBATIM)
 
@@ -124,6 +137,8 @@ add_test(NAME analysis_fit_scripts
 add_test(NAME analysis_flowcurve_scripts
          COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_flowcurve_scripts.py
                  ${PROJECT_SOURCE_DIR}/examples/flowcurve)
+set_tests_properties(analysis_force_pdf analysis_fit_scripts analysis_flowcurve_scripts
+                     PROPERTIES LABELS unit TIMEOUT 300)
 
 # the long run above jamming (tests/long/long_run.py), short: phi = 0.60, friction on, 20000
 # steps, finite, largest overlap below the pair style's warning threshold 0.1 d_ij
@@ -132,3 +147,4 @@ add_test(NAME long_run_short
          COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/long/long_run.py --lmp $<TARGET_FILE:lmp>
                  --plugin $<TARGET_FILE:lubricateclmplugin> --N 300 --steps 20000 --phis 0.60
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/long)
+set_tests_properties(long_run_short PROPERTIES LABELS long TIMEOUT 900)

@@ -93,6 +93,10 @@ double max_relative_difference(const std::vector<double> &a, const std::vector<d
   return scale > 0.0 ? diff / scale : diff;
 }
 
+const char *const SPRING_COMPUTES =
+    "compute lubeclm_pl all pair/local p5 p4\n"
+    "compute lubeclm_springs all reduce sum c_lubeclm_pl[1] c_lubeclm_pl[2]\n";
+
 ShearedState sheared_state(LammpsSession &lmp, double erate)
 {
   ShearedState s{lmp.gather("x", 3), lmp.gather("v", 3), lmp.gather("omega", 3), lmp.gather("f", 3)};
@@ -109,6 +113,14 @@ ShearedState sheared_state(LammpsSession &lmp, double erate)
     s.x[3 * i + 1] += iy * len[1] + iz * yz;
     s.x[3 * i + 2] += iz * len[2];
     s.v[3 * i] += iy * erate * len[1];
+  }
+  if (lammps_has_id(lmp.handle(), "compute", "lubeclm_springs")) {
+    auto *sums = static_cast<double *>(
+        lammps_extract_compute(lmp.handle(), "lubeclm_springs", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR));
+    if (sums) {
+      s.frictional = sums[0];
+      s.spring_force = sums[1];
+    }
   }
   return s;
 }

@@ -39,8 +39,13 @@ class LammpsSession {
 // whose atoms crossed a boundary at different steps compare.
 struct ShearedState {
   std::vector<double> x, v, omega, f;
+  // with SPRING_COMPUTES defined before the run: the number of frictional contacts and the
+  // sum of their |F_t| (compute pair/local p5, p4), so that a comparison of runs can assert
+  // that the compared state has contact history to lose (-1: not counted)
+  double frictional = -1.0, spring_force = -1.0;
 };
 ShearedState sheared_state(LammpsSession &lmp, double erate);
+extern const char *const SPRING_COMPUTES;
 
 // Largest |a_k - b_k| relative to the largest |b_k|.
 double max_relative_difference(const std::vector<double> &a, const std::vector<double> &b);

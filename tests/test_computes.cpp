@@ -38,13 +38,16 @@ struct StressResult {
   std::vector<double> peratom;    // 18 columns per atom
 };
 
-StressResult sheared_stress(MPI_Comm comm, const std::string &newton)
+// threads > 0: pair_style lubricate/clm/omp on that many OpenMP threads
+StressResult sheared_stress(MPI_Comm comm, const std::string &newton, int threads = 0)
 {
   LammpsSession lmp(comm);
+  if (threads > 0) lmp.run("package omp " + std::to_string(threads));
   lmp.run("newton " + newton +
           "\nunits lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
           "read_data " + packing_data +
-          "\npair_style lubricate/clm 1.0\npair_coeff * * 1.0e4 2857.0 1.0 0.5\n"
+          "\npair_style lubricate/clm" + std::string(threads > 0 ? "/omp" : "") +
+          " 1.0\npair_coeff * * 1.0e4 2857.0 1.0 0.5\n"
           "neighbor 0.1 bin\nvelocity all create 0.02 4928459 loop all\n"
           "velocity all ramp vx 0.0 $(0.5*ly) y 0.0 $(ly) sum yes\n"
           "fix integrate all nve/sphere\nfix shear all deform 1 xy erate 0.5 remap v\n"
@@ -118,6 +121,35 @@ TEST(StressCLM, RowsSumToTotalEqualToPairPressure)
   }
 }
 
+// lubricate/clm/omp on 2 threads: the stress rows (every part), the pair virial of compute
+// pressure and the per-atom parts equal the serial style's (2 ranks, newton on and off)
+TEST(StressCLM, OpenMPRowsPerAtomAndVirialEqualSerial)
+{
+  {
+    LammpsSession probe;
+    if (!lammps_has_style(probe.handle(), "pair", "lubricate/clm/omp"))
+      GTEST_SKIP() << "LAMMPS built without the OPENMP package: no lubricate/clm/omp";
+  }
+  for (const char *newton : {"on", "off"}) {
+    const StressResult serial = sheared_stress(MPI_COMM_WORLD, newton);
+    const StressResult omp = sheared_stress(MPI_COMM_WORLD, newton, 2);
+    const std::string what = std::string("omp newton ") + newton;
+    check_sums(omp, what);
+    const double scale = largest(serial.pressure);
+    for (int k = 0; k < 6; k++) {
+      EXPECT_NEAR(omp.pressure[k], serial.pressure[k], 1e-10 * scale) << what << " virial " << k;
+      for (int r = 0; r < 6; r++)
+        EXPECT_NEAR(omp.rows[r][k], serial.rows[r][k], 1e-10 * scale) << what << " row " << r << " " << k;
+    }
+    ASSERT_EQ(omp.peratom.size(), serial.peratom.size());
+    EXPECT_LT(max_relative_difference(omp.peratom, serial.peratom), 1e-10) << what;
+    // and the per-atom parts are not all zero
+    double atom_scale = 0.0;
+    for (double x : serial.peratom) atom_scale = std::fmax(atom_scale, std::fabs(x));
+    EXPECT_GT(atom_scale, 0.0);
+  }
+}
+
 TEST(StressCLM, KineticPartEqualsComputePressureKinetic)
 {
   // with ke T: row 6 is the kinetic part of compute pressure T, and row 1
@@ -153,7 +185,8 @@ namespace {
 const double kn = 1000.0, d1 = 2e-3, d3 = 5e-4;
 const double c60 = -0.5, s60 = std::sqrt(3.0) / 2.0;    // cos and sin of 120 degrees
 
-std::string three_spheres(double lbox)
+std::string three_spheres(double lbox, const std::string &newton = "on",
+                          const std::string &group = "all")
 {
   auto num = [](double v) {
     char buf[32];
@@ -161,13 +194,13 @@ std::string three_spheres(double lbox)
     return std::string(buf);
   };
   const double L = lbox / 2;
-  return "units lj\natom_style sphere\natom_modify map array\nregion box block " + num(-L) + " " +
+  return "newton " + newton + "\nunits lj\natom_style sphere\natom_modify map array\nregion box block " + num(-L) + " " +
       num(L) + " " + num(-L) + " " + num(L) + " " + num(-L) + " " + num(L) +
       "\ncreate_box 1 box\ncreate_atoms 1 single 0 0 0\ncreate_atoms 1 single " + num(1 - d1) +
       " 0 0\ncreate_atoms 1 single " + num((1 - d3) * c60) + " " + num((1 - d3) * s60) +
       " 0\nset group all diameter 1.0\nset group all density 1.0\ncomm_modify vel yes\n"
       "neighbor 0.3 bin\npair_style lubricate/clm 0.0\npair_coeff * * 1000 500 1.0 1.0\n"
-      "compute cc all contacts/clm\ncompute sc all stress/clm\n"
+      "group sub id 1 2\ncompute cc " + group + " contacts/clm\ncompute sc all stress/clm\n"
       "thermo_style custom step c_cc[1] c_sc[1][1]\nrun 0 post no";
 }
 
@@ -175,8 +208,10 @@ std::string three_spheres(double lbox)
 
 TEST(ContactsCLM, ThreeSpheresExactCountsFabricAndOverlaps)
 {
+  for (const char *newton : {"on", "off"}) {
+  SCOPED_TRACE(std::string("newton ") + newton);
   LammpsSession lmp;
-  lmp.run(three_spheres(10.0));
+  lmp.run(three_spheres(10.0, newton));
   auto *v = (double *) lammps_extract_compute(lmp.handle(), "cc", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR);
   ASSERT_NE(v, nullptr);
   EXPECT_NEAR(v[0], 2.0 / 3.0, 1e-15);    // Z frictionless: 1 contact x 2 ends / 3 spheres
@@ -192,6 +227,30 @@ TEST(ContactsCLM, ThreeSpheresExactCountsFabricAndOverlaps)
     EXPECT_NEAR(v[5 + k], fl[k], 1e-12) << k;
     EXPECT_NEAR(v[11 + k], fr[k], 1e-12) << k;
     EXPECT_NEAR(v[17 + k], 0.5 * (fl[k] + fr[k]), 1e-12) << k;
+  }
+  }
+}
+
+// A sub-group {1, 2}: only the frictional contact 1-2 has both atoms in it, N = 2
+TEST(ContactsCLM, SubGroupCountsOnlyItsContacts)
+{
+  for (const char *newton : {"on", "off"}) {
+    SCOPED_TRACE(std::string("newton ") + newton);
+    LammpsSession lmp;
+    lmp.run(three_spheres(10.0, newton, "sub"));
+    auto *v = (double *) lammps_extract_compute(lmp.handle(), "cc", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR);
+    ASSERT_NE(v, nullptr);
+    EXPECT_EQ(v[0], 0.0);                   // no frictionless contact inside the group
+    EXPECT_NEAR(v[1], 1.0, 1e-15);          // Z frictional: 1 contact x 2 ends / 2 atoms
+    EXPECT_NEAR(v[2], 1.0, 1e-15);          // f
+    EXPECT_NEAR(v[3], d1 / 0.5, 1e-12);     // mean overlap / d_ij
+    EXPECT_NEAR(v[4], d1 / 0.5, 1e-12);
+    const double fr[6] = {2.0 / 3, -1.0 / 3, -1.0 / 3, 0, 0, 0};
+    for (int k = 0; k < 6; k++) {
+      EXPECT_EQ(v[5 + k], 0.0) << k;        // an empty class gives zeros
+      EXPECT_NEAR(v[11 + k], fr[k], 1e-12) << k;
+      EXPECT_NEAR(v[17 + k], fr[k], 1e-12) << k;
+    }
   }
 }
 

@@ -52,7 +52,7 @@ void set_up(LammpsSession &lmp, const std::string &processors, const std::string
           "velocity all ramp vx 0.0 $(" + std::to_string(erate) + "*ly) y 0.0 $(ly) sum yes\n"
           "fix integrate all nve/sphere\n"
           "fix shear all deform 1 xy erate " + std::to_string(erate) + " remap v flip " + flip +
-          "\ncompute s all stress/clm\ncompute c all contacts/clm\n"
+          "\ncompute s all stress/clm\ncompute c all contacts/clm\n" + SPRING_COMPUTES +
           "variable sxy equal c_s[2]\nvariable P equal c_s[1]\nvariable zfr equal c_c[2]\n"
           "variable zfl equal c_c[1]\nvariable maxov equal c_c[5]\n"
           "thermo_style custom step ke v_sxy v_P v_zfl v_zfr v_maxov\n"
@@ -152,11 +152,19 @@ TEST(Decomposition, RankCountsAndGridsAgree)
     EXPECT_LT(dx, round_off);
     EXPECT_LT(dv, round_off);
     EXPECT_LT(dw, round_off);
+    // the compared state has the same frictional contacts with the same springs
+    EXPECT_EQ(t.state.frictional, reference.state.frictional);
+    EXPECT_NEAR(t.state.spring_force, reference.state.spring_force,
+                round_off * reference.state.spring_force);
   }
   // the run is not trivial: frictional contacts exist and the stress is positive
   if (world_rank() == 0) {
     EXPECT_GT(reference.thermo[reference.thermo.size() - 2], 0.0);
     EXPECT_GT(reference.thermo[1], 0.0);
+    std::printf("reference: %g frictional contacts, sum |F_t| %.6g\n", reference.state.frictional,
+                reference.state.spring_force);
+    EXPECT_GE(reference.state.frictional, 20.0);
+    EXPECT_GT(reference.state.spring_force, 0.0);
   }
 }
 
@@ -199,6 +207,15 @@ TEST(Decomposition, BoxFlipKeepsHistoryAndStress)
   // stress and contact numbers every 20 steps through the flip, and the state after it
   EXPECT_LT(dthermo, round_off);
   EXPECT_GT(flipped.thermo[flipped.thermo.size() - 2], 0.0);    // frictional contacts kept
+  if (world_rank() == 0)
+    std::printf("flip: %g frictional contacts, sum |F_t| %.6g (no flip: %g, %.6g)\n",
+                flipped.state.frictional, flipped.state.spring_force, unflipped.state.frictional,
+                unflipped.state.spring_force);
+  EXPECT_GE(unflipped.state.frictional, 20.0);
+  EXPECT_GT(unflipped.state.spring_force, 0.0);
+  EXPECT_EQ(flipped.state.frictional, unflipped.state.frictional);
+  EXPECT_NEAR(flipped.state.spring_force, unflipped.state.spring_force,
+              round_off * unflipped.state.spring_force);
   EXPECT_LT(dx, round_off);
   EXPECT_LT(dv, round_off);
   EXPECT_LT(dw, round_off);

@@ -37,16 +37,20 @@ class PackingEnvironment : public ::testing::Environment {
 };
 const auto *packing_environment = ::testing::AddGlobalTestEnvironment(new PackingEnvironment);
 
-// packing + model + shear set up, nothing run yet
-void set_up(LammpsSession &lmp, const std::string &newton, int threads = 0)
+const char *const DEFAULT_MODEL = " 1.0\npair_coeff * * 1.0e4 2857.0 1.0 2.0\n";
+
+// packing + model + shear set up, nothing run yet; the frictional contacts are counted
+// (SPRING_COMPUTES) so that every comparison can assert there is contact history to compare
+void set_up(LammpsSession &lmp, const std::string &newton, int threads = 0,
+            const std::string &model = DEFAULT_MODEL)
 {
   // threads > 0: the /omp style on that many OpenMP threads
   if (threads > 0) lmp.run("package omp " + std::to_string(threads));
   lmp.run("newton " + newton +
           "\nunits lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
           "read_data " + packing_data);
-  lmp.run(std::string("pair_style lubricate/clm") + (threads > 0 ? "/omp" : "") +
-          " 1.0\npair_coeff * * 1.0e4 2857.0 1.0 2.0\n"
+  lmp.run(std::string("pair_style lubricate/clm") + (threads > 0 ? "/omp" : "") + model +
+          SPRING_COMPUTES +
           "neighbor 0.1 bin\nneigh_modify delay 0 every 1 check yes\n"
           "velocity all create 0.02 4928459 loop all\n"
           "velocity all ramp vx 0.0 $(0.5*ly) y 0.0 $(ly) sum yes\n"
@@ -68,6 +72,19 @@ bool is_rank0()
   int me = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   return me == 0;
+}
+
+// The compared states have frictional contacts with springs (at least 20 of them), the same
+// number in both runs and the same spring forces: a comparison that history could pass
+// without (springs lost, never formed) fails here.
+void expect_same_springs(const ShearedState &a, const ShearedState &b, const std::string &what)
+{
+  std::printf("%s: %g frictional contacts, sum |F_t| %.6g (reference %g, %.6g)\n", what.c_str(),
+              a.frictional, a.spring_force, b.frictional, b.spring_force);
+  EXPECT_GE(b.frictional, 20.0) << what;
+  EXPECT_GT(b.spring_force, 0.0) << what;
+  EXPECT_EQ(a.frictional, b.frictional) << what;
+  EXPECT_NEAR(a.spring_force, b.spring_force, 1e-8 * b.spring_force) << what;
 }
 
 }    // namespace
@@ -92,6 +109,7 @@ TEST(Invariants, NewtonOnAndOffAgree)
   EXPECT_LT(max_relative_difference(on.x, off.x), 1e-10);
   EXPECT_LT(max_relative_difference(on.v, off.v), 1e-10);
   EXPECT_LT(max_relative_difference(on.omega, off.omega), 1e-10);
+  expect_same_springs(off, on, "newton off vs on");
 }
 
 TEST(Invariants, OneAndTwoRanksAgree)
@@ -106,6 +124,7 @@ TEST(Invariants, OneAndTwoRanksAgree)
     EXPECT_LT(max_relative_difference(one.x, two.x), 1e-10);
     EXPECT_LT(max_relative_difference(one.v, two.v), 1e-10);
     EXPECT_LT(max_relative_difference(one.omega, two.omega), 1e-10);
+    expect_same_springs(one, two, "1 vs 2 ranks");
   }
 }
 
@@ -123,6 +142,7 @@ TEST(Invariants, OpenMPThreadsAgreeWithSerial)
   EXPECT_LT(max_relative_difference(threaded.v, serial.v), 1e-10);
   EXPECT_LT(max_relative_difference(threaded.omega, serial.omega), 1e-10);
   EXPECT_LT(max_relative_difference(threaded.f, serial.f), 1e-10);
+  expect_same_springs(threaded, serial, "omp vs serial");
 }
 
 TEST(Invariants, RestartContinuesExactly)
@@ -149,7 +169,7 @@ TEST(Invariants, RestartContinuesExactly)
             "\ncomm_modify vel yes\nneighbor 0.1 bin\nneigh_modify delay 0 every 1 check yes\n"
             "fix integrate all nve/sphere\nfix shear all deform 1 xy erate " + std::to_string(erate) +
             " remap v\n"
-            "thermo 0\nrun " + std::to_string(n) + " post no");
+            "thermo 0\n" + SPRING_COMPUTES + "run " + std::to_string(n) + " post no");
     restarted = sheared_state(lmp, erate);
   }
   if (is_rank0()) std::remove(file.c_str());
@@ -158,4 +178,50 @@ TEST(Invariants, RestartContinuesExactly)
   EXPECT_LT(max_relative_difference(restarted.v, straight.v), 1e-10);
   EXPECT_LT(max_relative_difference(restarted.omega, straight.omega), 1e-10);
   EXPECT_LT(max_relative_difference(restarted.f, straight.f), 1e-10);
+  expect_same_springs(restarted, straight, "restart");
+}
+
+// Non-default settings survive the restart file (hmin, hmax, friction lfdem, the typeset law
+// with the seed pump, per-type-pair coefficients that differ), and a file written on 2 ranks
+// is read on 1: run 2N on 2 ranks == run N on 2 ranks + write_restart + read_restart on 1
+// rank + run N. With any setting lost the restarted run would fall back to the default,
+// which gives another trajectory (checked: the default run differs by far more).
+TEST(Invariants, RestartNonDefaultSettingsTwoRanksToOne)
+{
+  const int n = 300;
+  const std::string file = "invariants_restart_settings.bin";
+  const std::string model =
+      " 1.0 hmin 0.003 hmax 0.08 friction lfdem resistance seed pump seed\n"
+      "pair_coeff 1 1 1.0e4 2857.0 1.0 1.0\npair_coeff 1 2 1.4e4 4000.0 0.6 1.5\n"
+      "pair_coeff 2 2 2.0e4 5714.0 0.8 2.5\n";
+  ShearedState straight, fresh_default;
+  {
+    LammpsSession lmp;
+    set_up(lmp, "on", 0, model);
+    lmp.run("run " + std::to_string(n) + " post no\nwrite_restart " + file);
+    lmp.run("run " + std::to_string(n) + " post no");
+    straight = sheared_state(lmp, erate);
+  }
+  {
+    LammpsSession lmp;
+    set_up(lmp, "on");
+    lmp.run("run " + std::to_string(2 * n) + " post no");
+    fresh_default = sheared_state(lmp, erate);
+  }
+  if (is_rank0()) {
+    LammpsSession lmp(MPI_COMM_SELF);
+    lmp.run("read_restart " + file +
+            "\ncomm_modify vel yes\nneighbor 0.1 bin\nneigh_modify delay 0 every 1 check yes\n"
+            "fix integrate all nve/sphere\nfix shear all deform 1 xy erate " + std::to_string(erate) +
+            " remap v\nthermo 0\n" + SPRING_COMPUTES + "run " + std::to_string(n) + " post no");
+    const ShearedState restarted = sheared_state(lmp, erate);
+    std::remove(file.c_str());
+    EXPECT_LT(max_relative_difference(restarted.x, straight.x), 1e-10);
+    EXPECT_LT(max_relative_difference(restarted.v, straight.v), 1e-10);
+    EXPECT_LT(max_relative_difference(restarted.omega, straight.omega), 1e-10);
+    EXPECT_LT(max_relative_difference(restarted.f, straight.f), 1e-10);
+    expect_same_springs(restarted, straight, "restart of non-default settings, 2 ranks -> 1");
+    // the settings matter: the default model gives another state
+    EXPECT_GT(max_relative_difference(fresh_default.v, straight.v), 1e-3);
+  }
 }

@@ -8,15 +8,25 @@ example's reference log (log.<date>.<name>.g++.<ranks>).
 
 Every run's thermo table (the lines from "Step ..." to "Loop time") must have the same
 columns and rows as the reference, and every value must agree within
-    |x - x_ref| <= RTOL |x_ref| + ATOL * (largest |x_ref| of that column in that run),
-RTOL = ATOL = 2e-4. Why: the examples print thermo with 5 significant digits
-(in.measure: %11.5g), and a rerun on another compiler or with other optimisation
-differs from the reference only by round-off, which over these few hundred to two
-thousand steps stays far below the printed precision; a value can still round to
-the other side of its last digit, hence one unit in the 5th digit (1e-4 relative)
-with a factor 2 of margin. The absolute part covers values that cross zero (the
-fluid stress) or start at zero (Z_frictional). A change of the physics moves eta_r
-by percents, 100 times more.
+    |x - x_ref| <= RTOL |x_ref| + ATOL * S,
+RTOL = 2e-4, ATOL = 1e-4, S the column's steady-state scale in that run: the largest
+|x_ref| over the rows after the first (step 0 of a sheared run is the start-up
+transient, often ten times the steady value, and would hide a shift of the steady
+state; a one-row run uses its row). Why: the examples print thermo with 5 significant
+digits (in.measure: %11.5g), and a rerun on another compiler or with other
+optimisation differs from the reference only by round-off, which over these few
+hundred to two thousand steps stays far below the printed precision; a value can
+still round to the other side of its last digit, hence one unit in the 5th digit
+(1e-4 relative) with a factor 2 of margin. The ATOL part covers values that cross
+zero (the fluid stress) or start at zero (Z_frictional). A shift of 0.1 % of one
+column after step 0 fails (tests/examples/test_compare_thermo.py checks it); a
+change of the physics moves eta_r by percents.
+
+Round-off values: a value whose reference and rerun are both below FLOOR = 1e-7 in
+magnitude (a minimum gap of -5e-10 after packing, the contact stress of a packing
+without contacts, -2e-8) is round-off, not a measurement: it passes whatever its
+digits. The examples run in LJ units with lengths of order 1, so 1e-7 is far
+below every quantity they report.
 
     compare_thermo.py --write --ref LOG ...   (re)writes the reference instead
 """
@@ -28,7 +38,14 @@ import subprocess
 import sys
 
 RTOL = 2e-4
-ATOL = 2e-4
+ATOL = 1e-4
+FLOOR = 1e-7
+
+
+def steady_scale(rows, k):
+    """Largest |value| of column k over the rows after the first (all rows if only one)."""
+    steady = rows[1:] if len(rows) > 1 else rows
+    return max(abs(row[k]) for row in steady)
 
 
 def thermo_tables(path):
@@ -62,9 +79,11 @@ def compare(ref, new):
             problems.append(f"run {t}: {len(nr)} rows, reference has {len(rr)}")
             continue
         for k, name in enumerate(rc):
-            scale = max(abs(row[k]) for row in rr)
+            scale = steady_scale(rr, k)
             for rrow, nrow in zip(rr, nr):
                 a, b = nrow[k], rrow[k]
+                if abs(a) < FLOOR and abs(b) < FLOOR:
+                    continue
                 if not abs(a - b) <= RTOL * abs(b) + ATOL * scale:
                     problems.append(f"run {t}, step {int(rrow[0])}, {name}: {a:.6g} vs "
                                     f"reference {b:.6g}")
@@ -112,7 +131,7 @@ def main():
         print("\n".join(problems[:40]))
         sys.exit(f"{len(problems)} of {nvalues} thermo values differ from {args.ref}")
     print(f"{nvalues} thermo values in {len(ref)} runs agree with {os.path.basename(args.ref)} "
-          f"(rtol {RTOL}, atol {ATOL} x column scale)")
+          f"(rtol {RTOL}, atol {ATOL} x steady column scale, floor {FLOOR})")
 
 
 if __name__ == "__main__":

@@ -17,4 +17,5 @@ add_dependencies(test_model lubeclm-model)
 target_compile_definitions(test_model PRIVATE
   LUBECLM_MODEL_TOOL="$<TARGET_FILE:lubeclm-model>"
   LUBECLM_MODEL_EXAMPLE_PARAMS="${CMAKE_CURRENT_SOURCE_DIR}/../../examples/model/ness_sun_2016.params")
-gtest_discover_tests(test_model TEST_PREFIX "model." DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_model TEST_PREFIX "model." DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS model TIMEOUT 120)
