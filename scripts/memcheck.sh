@@ -16,7 +16,12 @@ top=$PWD
 ( cd "$work" && OMP_NUM_THREADS=1 HWLOC_COMPONENTS=-x86 valgrind --tool=memcheck --error-exitcode=1 --leak-check=full \
     --errors-for-leak-kinds=definite --show-leak-kinds=definite --track-origins=yes --num-callers=50 \
     "${supp[@]}" --log-file=memcheck.log \
-    "$top/build/lmp" -in "$top/tests/sanitize/in.memcheck" -log none -screen none \
+    "$top/build/lmp" -in "$top/tests/sanitize/in.memcheck" -log log.memcheck -screen none \
     -var plugin "$top/build/lubricateclmplugin.so" -var packing "$top/examples/shear/in.packing" "$@" ) \
   || { rc=$?; cat "$work/memcheck.log"; echo "memcheck.sh: valgrind reported errors (exit $rc)" >&2; exit 1; }
 grep -E "ERROR SUMMARY|definitely lost|indirectly lost" "$work/memcheck.log" | sed 's/^==[0-9]*== /memcheck: /'
+# both pair styles really ran: the serial one before the restart, /omp after it
+for style in "pair lubricate/clm," "pair lubricate/clm/omp,"; do
+  grep -q "$style" "$work/log.memcheck" \
+    || { echo "memcheck.sh: the log does not show $style: the run did not use that style" >&2; exit 1; }
+done

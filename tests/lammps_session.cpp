@@ -95,7 +95,7 @@ double max_relative_difference(const std::vector<double> &a, const std::vector<d
 
 const char *const SPRING_COMPUTES =
     "compute lubeclm_pl all pair/local p5 p4\n"
-    "compute lubeclm_springs all reduce sum c_lubeclm_pl[1] c_lubeclm_pl[2]\n";
+    "compute lubeclm_springs all reduce sum c_lubeclm_pl[1] c_lubeclm_pl[2] inputs local\n";
 
 ShearedState sheared_state(LammpsSession &lmp, double erate)
 {

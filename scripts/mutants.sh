@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# Fault injection (doc/robustness.rst, "Fault injection"): each mutant below is a deliberate
+# fault applied to a COPY of the source (build-mutants/tree); the plugin and the tests are
+# rebuilt in build-mutants/build against the LAMMPS of build/ (cmake/lammps_from_build.cmake,
+# as scripts/sanitize.sh does), and the fast tests run. A mutant is caught when at least one
+# test fails; the script prints which tests caught each mutant and exits 1 if any mutant
+# survived (or if a mutation did not apply: its pattern must occur exactly once).
+#
+#   scripts/mutants.sh [name...]     (default: every mutant; needs scripts/build.sh first)
+#
+# Cost on 2 cores: about 1-2 min per mutant (one or two of our files recompiled, ccache for
+# the rest, then the tests). Not run in CI: run it after changing a test or the code a
+# mutant touches, and before a release.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+top=$PWD
+[ -f build/liblammps.so ] || { echo "mutants.sh: build/liblammps.so missing: run scripts/build.sh first" >&2; exit 1; }
+
+export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache}
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
+export CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+
+P=src/PAIR_LUBE_CLM
+# name | file | pattern (fixed string) | replacement | what the fault is
+MUTANTS=(
+  "swap-stress-rows|$P/compute_stress_clm.cpp|rows[FLUID][k] = fluid * scale;|rows[FLUID][k] = tangential * scale; rows[CONTACT_TANGENTIAL][k] = fluid * scale; continue;|stress/clm: the fluid and contact-tangential rows swapped"
+  "squeeze-half|$P/lubrication_law.h|return {2.0 * p * p / s3,|return {p * p / s3,|the Reynolds (1/xi) term of the squeeze X11A without its factor 2"
+  "contact-torque-sign|$P/pair_lubricate_clm_eval.h|ti[k] = -radi * (rinv * tor[k]);|ti[k] = radi * (rinv * tor[k]);|the contact torque on atom i with the wrong sign"
+  "no-history-reset|$P/pair_lubricate_clm_eval.h|shear[0] = shear[1] = shear[2] = 0.0;|(void) shear;|the tangential spring kept when a contact opens"
+  "no-flip-velocity-shift|$P/fix_flipv_clm.cpp|v[i][0] -= dy * h_rate[5] + dz * h_rate[4];|v[i][0] -= dz * h_rate[4];|fix flipv/clm: no Lees-Edwards velocity shift of the atoms a box flip re-images"
+  "no-deform-rate|$P/fix_deform_stress_clm.cpp|  domain->h_rate[5] = controller.rate * domain->yprd;|  domain->h_rate[5] = 0.0 * controller.rate * domain->yprd;|fix deform/stress/clm: ghosts without the Lees-Edwards boundary velocity"
+  "lfdem-as-clm|$P/contact_law.h|c.mu * (fn - c.fcl)|c.mu * fn|friction lfdem: the Coulomb limit of friction clm"
+  "peratom-half-lost|$P/pair_lubricate_clm.cpp|vatom_part[j][6 * part + k] += 0.5 * v[k];|vatom_part[j][6 * part + k] += 0.0 * v[k];|stress/clm/atom: atom j of a pair does not get its half"
+)
+# the tests in this order, fastest first; a mutant's run stops at the first test that fails
+# (the one reported as catching it; later tests may catch it too)
+TESTS=(kernels pair_resistance stress_split two_sphere stock_reference computes errors
+       parameter_file invariants stress_control decomposition nonaffine vcorr sheared_rotation)
+
+# their programs (and the plugin they load): only these are built in the scratch folder
+TARGETS=(lubricateclmplugin test_kernels test_pair_resistance stress_split two_sphere
+         stock_reference computes errors parameter_file invariants stress_control decomposition
+         nonaffine vcorr sheared_rotation)
+
+want=("$@")
+tree=build-mutants/tree
+bld=build-mutants/build
+rm -rf "$tree"
+mkdir -p "$tree"
+cp -r CMakeLists.txt cmake src tests examples potentials "$tree/"
+cmake -S "$tree" -B "$bld" -DLUBECLM_LAMMPS_BUILD_DIR="$top/build" >/dev/null
+echo "mutants.sh: building the unmutated copy in $bld"
+cmake --build "$bld" -j "$(nproc)" --target "${TARGETS[@]}" >build-mutants/original.build.log 2>&1
+
+report=build-mutants/report.txt
+: > "$report"
+survived=0
+for m in "${MUTANTS[@]}"; do
+  IFS='|' read -r name file pattern replacement what <<<"$m"
+  if [ ${#want[@]} -gt 0 ] && [[ ! " ${want[*]} " == *" $name "* ]]; then continue; fi
+  cp "$file" "$tree/$file"    # the original
+  count=$(grep -cF -- "$pattern" "$tree/$file" || true)
+  if [ "$count" != 1 ]; then
+    echo "mutants.sh: $name: pattern found $count times in $file (must be once)" >&2
+    exit 1
+  fi
+  PATTERN=$pattern REPLACEMENT=$replacement python3 - "$tree/$file" <<'EOF'
+import os, sys
+path = sys.argv[1]
+text = open(path).read()
+open(path, "w").write(text.replace(os.environ["PATTERN"], os.environ["REPLACEMENT"], 1))
+EOF
+  start=$SECONDS
+  if ! cmake --build "$bld" -j "$(nproc)" --target "${TARGETS[@]}" >"build-mutants/$name.build.log" 2>&1; then
+    caught="(does not compile: see build-mutants/$name.build.log)"
+    survived=$((survived + 1))
+  else
+    caught=""
+    for t in "${TESTS[@]}"; do
+      if ! ctest --test-dir "$bld" -R "^$t\$" --output-on-failure >"build-mutants/$name.ctest.log" 2>&1; then
+        caught="$t "
+        break
+      fi
+    done
+    if [ -z "$caught" ]; then caught="SURVIVED"; survived=$((survived + 1)); fi
+  fi
+  cp "$file" "$tree/$file"    # undo
+  line="$name | $what | caught by: $caught| $((SECONDS - start)) s"
+  echo "$line" | tee -a "$report"
+done
+# leave the scratch build at the unmutated source
+cmake --build "$bld" -j "$(nproc)" --target "${TARGETS[@]}" >/dev/null 2>&1 || true
+if [ "$survived" -gt 0 ]; then
+  echo "mutants.sh: $survived mutant(s) not caught (see $report)" >&2
+  exit 1
+fi
+echo "mutants.sh: every mutant caught (table in $report)"
