@@ -225,3 +225,40 @@ TEST(Invariants, RestartNonDefaultSettingsTwoRanksToOne)
     EXPECT_GT(max_relative_difference(fresh_default.v, straight.v), 1e-3);
   }
 }
+
+// A restart file written by the serial style and read with `suffix omp` (lubricate/clm/omp on
+// 2 threads) continues the serial run: the contact history must reach the /omp style (its
+// history fix once took the /omp suffix, and LAMMPS then dropped the file's springs).
+TEST(Invariants, RestartIntoOpenMPKeepsSprings)
+{
+  {
+    LammpsSession probe;
+    if (!lammps_has_style(probe.handle(), "pair", "lubricate/clm/omp"))
+      GTEST_SKIP() << "LAMMPS built without the OPENMP package: no lubricate/clm/omp";
+  }
+  const int n = 300;
+  const std::string file = "invariants_restart_omp.bin";
+  ShearedState straight;
+  {
+    LammpsSession lmp;
+    set_up(lmp, "on");
+    lmp.run("run " + std::to_string(n) + " post no\nwrite_restart " + file);
+    lmp.run("run " + std::to_string(n) + " post no");
+    straight = sheared_state(lmp, erate);
+  }
+  ShearedState restarted;
+  {
+    LammpsSession lmp;
+    lmp.run("package omp 2\nsuffix omp\nread_restart " + file +
+            "\ncomm_modify vel yes\nneighbor 0.1 bin\nneigh_modify delay 0 every 1 check yes\n"
+            "fix integrate all nve/sphere\nfix shear all deform 1 xy erate " + std::to_string(erate) +
+            " remap v\nthermo 0\n" + SPRING_COMPUTES + "run " + std::to_string(n) + " post no");
+    restarted = sheared_state(lmp, erate);
+  }
+  if (is_rank0()) std::remove(file.c_str());
+  EXPECT_LT(max_relative_difference(restarted.x, straight.x), 1e-10);
+  EXPECT_LT(max_relative_difference(restarted.v, straight.v), 1e-10);
+  EXPECT_LT(max_relative_difference(restarted.omega, straight.omega), 1e-10);
+  EXPECT_LT(max_relative_difference(restarted.f, straight.f), 1e-10);
+  expect_same_springs(restarted, straight, "restart into /omp");
+}

@@ -414,10 +414,15 @@ void PairLubricateCLM::init_style()
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
   dt = update->dt;
 
-  // replace the placeholder by the history fix, keeping its place in the fix list
+  // replace the placeholder by the history fix, keeping its place in the fix list.
+  // Always the plain NEIGH_HISTORY style, never a suffixed one (trysuffix 0): LAMMPS restores
+  // a fix's per-atom restart data only into a fix of the same ID *and* style, so with the
+  // suffix a restart file written by lubricate/clm and read by lubricate/clm/omp (suffix omp,
+  // -sf omp), or the reverse, silently lost every spring (tests/test_invariants.cpp
+  // RestartIntoOpenMPKeepsSprings).
   if (!fix_history) {
     fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
-        history_id + "_DUMMY", fmt::format("{} all NEIGH_HISTORY {}", history_id, HISTORY_SIZE), 1));
+        history_id + "_DUMMY", fmt::format("{} all NEIGH_HISTORY {}", history_id, HISTORY_SIZE), 0));
     fix_history->pair = this;
     history_newton = force->newton_pair;
   } else {
