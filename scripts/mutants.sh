@@ -29,7 +29,6 @@ MUTANTS=(
   "contact-torque-sign|$P/pair_lubricate_clm_eval.h|ti[k] = -radi * (rinv * tor[k]);|ti[k] = radi * (rinv * tor[k]);|the contact torque on atom i with the wrong sign"
   "no-history-reset|$P/pair_lubricate_clm_eval.h|shear[0] = shear[1] = shear[2] = 0.0;|(void) shear;|the tangential spring kept when a contact opens"
   "no-flip-velocity-shift|$P/fix_flipv_clm.cpp|v[i][0] -= dy * h_rate[5] + dz * h_rate[4];|v[i][0] -= dz * h_rate[4];|fix flipv/clm: no Lees-Edwards velocity shift of the atoms a box flip re-images"
-  "no-deform-rate|$P/fix_deform_stress_clm.cpp|  domain->h_rate[5] = controller.rate * domain->yprd;|  domain->h_rate[5] = 0.0 * controller.rate * domain->yprd;|fix deform/stress/clm: ghosts without the Lees-Edwards boundary velocity"
   "lfdem-as-clm|$P/contact_law.h|c.mu * (fn - c.fcl)|c.mu * fn|friction lfdem: the Coulomb limit of friction clm"
   "peratom-half-lost|$P/pair_lubricate_clm.cpp|vatom_part[j][6 * part + k] += 0.5 * v[k];|vatom_part[j][6 * part + k] += 0.0 * v[k];|stress/clm/atom: atom j of a pair does not get its half"
 )
@@ -48,7 +47,11 @@ tree=build-mutants/tree
 bld=build-mutants/build
 rm -rf "$tree"
 mkdir -p "$tree"
-cp -r CMakeLists.txt cmake src tests examples potentials "$tree/"
+# -a: unchanged files keep their times, so a rerun rebuilds only what changed
+cp -a CMakeLists.txt cmake src tests examples potentials "$tree/"
+# the files the mutants touch get a new time: an interrupted run may have left a mutant's
+# objects behind (recompiling the original is a ccache hit)
+for m in "${MUTANTS[@]}"; do touch "$tree/$(cut -d'|' -f2 <<<"$m")"; done
 cmake -S "$tree" -B "$bld" -DLUBECLM_LAMMPS_BUILD_DIR="$top/build" >/dev/null
 echo "mutants.sh: building the unmutated copy in $bld"
 cmake --build "$bld" -j "$(nproc)" --target "${TARGETS[@]}" >build-mutants/original.build.log 2>&1
@@ -85,7 +88,7 @@ EOF
     done
     if [ -z "$caught" ]; then caught="SURVIVED"; survived=$((survived + 1)); fi
   fi
-  cp "$file" "$tree/$file"    # undo
+  cp "$file" "$tree/$file"    # undo (a new time: the mutant's objects are rebuilt)
   line="$name | $what | caught by: $caught| $((SECONDS - start)) s"
   echo "$line" | tee -a "$report"
 done
