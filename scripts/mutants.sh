@@ -8,7 +8,7 @@
 #
 #   scripts/mutants.sh [name...]     (default: every mutant; needs scripts/build.sh first)
 #
-# Cost on 2 cores: about 1-2 min per mutant (one or two of our files recompiled, ccache for
+# Cost on 2 cores: 10 s to 2 min per mutant, 8 min for the flip fault (one to four of our files recompiled, ccache for
 # the rest, then the tests). Not run in CI: run it after changing a test or the code a
 # mutant touches, and before a release.
 set -euo pipefail
