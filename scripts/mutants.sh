@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only
 # Fault injection (doc/robustness.rst, "Fault injection"): each mutant below is a deliberate
 # fault applied to a COPY of the source (build-mutants/tree); the plugin and the tests are
 # rebuilt in build-mutants/build against the LAMMPS of build/ (cmake/lammps_from_build.cmake,
@@ -68,7 +69,7 @@ for m in "${MUTANTS[@]}"; do
     echo "mutants.sh: $name: pattern found $count times in $file (must be once)" >&2
     exit 1
   fi
-  PATTERN=$pattern REPLACEMENT=$replacement python3 - "$tree/$file" <<'EOF'
+  PATTERN=$pattern REPLACEMENT=$replacement /usr/bin/python3 - "$tree/$file" <<'EOF'
 import os, sys
 path = sys.argv[1]
 text = open(path).read()

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only
 // The stress split of compute stress/clm, compute stress/clm/atom, the pair energy, eta_r and
 // every compute pair/local column, on hand-placed two- and three-sphere configurations with
 // lubrication, normal contact and friction all active. Every expected value is computed here,

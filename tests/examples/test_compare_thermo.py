@@ -1,6 +1,6 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
 # lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
-# GPL-2.0, like LAMMPS.
 """The reference-log comparer (compare_thermo.py) must flag small changes of the steady state:
 for every reference log of the examples, each column of the last run shifted by 0.1 % on
 every row after step 0 (and a single row shifted by 0.1 %) is reported, while the
