@@ -88,6 +88,18 @@ void expect_same_springs(const ShearedState &a, const ShearedState &b, const std
   EXPECT_NEAR(a.spring_force, b.spring_force, 1e-8 * b.spring_force) << what;
 }
 
+// a restarted run ends where the uninterrupted one does: to round-off, not bitwise
+// (read_restart reorders atoms, hence the summation order), springs included
+void expect_continues(const ShearedState &restarted, const ShearedState &straight,
+                      const std::string &what)
+{
+  EXPECT_LT(max_relative_difference(restarted.x, straight.x), 1e-10) << what;
+  EXPECT_LT(max_relative_difference(restarted.v, straight.v), 1e-10) << what;
+  EXPECT_LT(max_relative_difference(restarted.omega, straight.omega), 1e-10) << what;
+  EXPECT_LT(max_relative_difference(restarted.f, straight.f), 1e-10) << what;
+  expect_same_springs(restarted, straight, what);
+}
+
 }    // namespace
 
 TEST(Invariants, PairForcesSumToZero)
@@ -174,12 +186,7 @@ TEST(Invariants, RestartContinuesExactly)
     restarted = sheared_state(lmp, erate);
   }
   if (is_rank0()) std::remove(file.c_str());
-  // not bitwise: read_restart reorders atoms, hence the summation order
-  EXPECT_LT(max_relative_difference(restarted.x, straight.x), 1e-10);
-  EXPECT_LT(max_relative_difference(restarted.v, straight.v), 1e-10);
-  EXPECT_LT(max_relative_difference(restarted.omega, straight.omega), 1e-10);
-  EXPECT_LT(max_relative_difference(restarted.f, straight.f), 1e-10);
-  expect_same_springs(restarted, straight, "restart");
+  expect_continues(restarted, straight, "restart");
 }
 
 // Non-default settings survive the restart file (hmin, hmax, friction lfdem, the typeset law
@@ -217,11 +224,7 @@ TEST(Invariants, RestartNonDefaultSettingsTwoRanksToOne)
             " remap v\nthermo 0\n" + SPRING_COMPUTES + "run " + std::to_string(n) + " post no");
     const ShearedState restarted = sheared_state(lmp, erate);
     std::remove(file.c_str());
-    EXPECT_LT(max_relative_difference(restarted.x, straight.x), 1e-10);
-    EXPECT_LT(max_relative_difference(restarted.v, straight.v), 1e-10);
-    EXPECT_LT(max_relative_difference(restarted.omega, straight.omega), 1e-10);
-    EXPECT_LT(max_relative_difference(restarted.f, straight.f), 1e-10);
-    expect_same_springs(restarted, straight, "restart of non-default settings, 2 ranks -> 1");
+    expect_continues(restarted, straight, "restart of non-default settings, 2 ranks -> 1");
     // the settings matter: the default model gives another state
     EXPECT_GT(max_relative_difference(fresh_default.v, straight.v), 1e-3);
   }
@@ -257,9 +260,5 @@ TEST(Invariants, RestartIntoOpenMPKeepsSprings)
     restarted = sheared_state(lmp, erate);
   }
   if (is_rank0()) std::remove(file.c_str());
-  EXPECT_LT(max_relative_difference(restarted.x, straight.x), 1e-10);
-  EXPECT_LT(max_relative_difference(restarted.v, straight.v), 1e-10);
-  EXPECT_LT(max_relative_difference(restarted.omega, straight.omega), 1e-10);
-  EXPECT_LT(max_relative_difference(restarted.f, straight.f), 1e-10);
-  expect_same_springs(restarted, straight, "restart into /omp");
+  expect_continues(restarted, straight, "restart into /omp");
 }
