@@ -4,6 +4,8 @@
 #define LAMMPS_LIB_MPI 1
 #include "library.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -124,4 +126,12 @@ ShearedState sheared_state(LammpsSession &lmp, double erate)
     }
   }
   return s;
+}
+
+void expect_identical(const ShearedState &a, const ShearedState &b)
+{
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.v, b.v);
+  EXPECT_EQ(a.omega, b.omega);
+  EXPECT_EQ(a.f, b.f);
 }

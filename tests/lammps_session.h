@@ -48,6 +48,9 @@ struct ShearedState {
 ShearedState sheared_state(LammpsSession &lmp, double erate);
 extern const char *const SPRING_COMPUTES;
 
+// Two sheared states equal bit for bit (gtest expectations on x, v, omega, f).
+void expect_identical(const ShearedState &a, const ShearedState &b);
+
 // Largest |a_k - b_k| relative to the largest |b_k|.
 double max_relative_difference(const std::vector<double> &a, const std::vector<double> &b);
 

@@ -44,14 +44,6 @@ ShearedState sheared(const std::string &coeff, const std::string &dt = "1e-4")
   return sheared_state(lmp, 0.5);
 }
 
-void expect_identical(const ShearedState &a, const ShearedState &b)
-{
-  EXPECT_EQ(a.x, b.x);
-  EXPECT_EQ(a.v, b.v);
-  EXPECT_EQ(a.omega, b.omega);
-  EXPECT_EQ(a.f, b.f);
-}
-
 }    // namespace
 
 // the values of each set as documented in the file's table

@@ -78,14 +78,6 @@ class WrittenFiles : public ::testing::Environment {
 };
 const auto *written_files = ::testing::AddGlobalTestEnvironment(new WrittenFiles);
 
-void expect_identical(const ShearedState &a, const ShearedState &b)
-{
-  EXPECT_EQ(a.x, b.x);
-  EXPECT_EQ(a.v, b.v);
-  EXPECT_EQ(a.omega, b.omega);
-  EXPECT_EQ(a.f, b.f);
-}
-
 }    // namespace
 
 TEST(WriteData, PairIJSectionHoldsEveryTypePairAtFullPrecision)
