@@ -231,3 +231,23 @@ TEST(PairWarnings, DeepOverlapOncePerRun)
   shallow.replace(shallow.find("0.94 0 0"), 8, "0.96 0 0");
   EXPECT_EQ(log_of(shallow + "run 5", "shallow").find("overlaps above"), std::string::npos);
 }
+
+TEST(PairWarnings, RunZeroUnderFixDeformRemapV)
+{
+  // fix deform sets domain->h_rate to 0 in a run of 0 steps: ghost velocities across the
+  // sheared boundary lose the shear jump, so run 0 warns; run 1 and remap x do not
+  const std::string sheared =
+      "units lj\natom_style sphere\natom_modify map array\n"
+      "region box prism -4 4 -4 4 -4 4 0 0 0\ncreate_box 1 box\n"
+      "create_atoms 1 single 0 3.5 0\ncreate_atoms 1 single 0 -3.5 0\n"
+      "set group all diameter 1.0\nset group all density 1.0\nneighbor 0.3 bin\n"
+      "comm_modify vel yes\npair_style lubricate/clm 1.0\npair_coeff * * 1000 500 1 1\n"
+      "fix integrate all nve/sphere\ntimestep 1e-4\n";
+  const std::string message = "in a run of 0 steps fix deform sets the deformation rate to zero";
+  const std::string remap_v = sheared + "fix shear all deform 1 xy erate 0.1 remap v\n";
+  EXPECT_NE(log_of(remap_v + "run 0", "run0_v").find(message), std::string::npos);
+  EXPECT_EQ(log_of(remap_v + "run 1", "run1_v").find(message), std::string::npos);
+  EXPECT_EQ(log_of(sheared + "fix shear all deform 1 xy erate 0.1 remap x\nrun 0", "run0_x")
+                .find(message),
+            std::string::npos);
+}

@@ -11,6 +11,7 @@
 #include "atom.h"
 #include "citeme.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_neigh_history.h"
 #include "force.h"
@@ -497,6 +498,30 @@ void PairLubricateCLM::init_style()
                      "for relative drift between rebuilds; a skin of {} or more is safer",
                      neighbor->skin, reach, 2.0 * reach);
   }
+}
+
+/* ----------------------------------------------------------------------
+   fix deform computes its rate as (change over the run) / (length of the
+   run), so in a run of 0 steps it sets domain->h_rate to zero; with remap v
+   the ghost atoms across the sheared boundary then carry no shear velocity
+   and every lubricated pair across it sees a relative velocity wrong by the
+   shear rate times the box height: the forces and stresses of that run 0
+   are not those of the sheared flow (run 1 gives them)
+------------------------------------------------------------------------- */
+
+void PairLubricateCLM::setup()
+{
+  if (eta <= 0.0 || update->whichflag != 1 || update->beginstep != update->endstep ||
+      !domain->deform_vremap || comm->me != 0)
+    return;
+  for (int k = 0; k < 6; k++)
+    if (domain->h_rate[k] != 0.0) return;
+  error->warning(FLERR,
+                 "Pair style lubricate/clm: in a run of 0 steps fix deform sets the deformation "
+                 "rate to zero, so ghost atoms across the sheared boundary carry no shear "
+                 "velocity (remap v) and the lubrication forces and stresses of this run are "
+                 "not those of the sheared flow: use run 1, or thermo output on the last step "
+                 "of the previous run");
 }
 
 /* ----------------------------------------------------------------------
