@@ -4,7 +4,7 @@
 # and its provenance, then regenerates every figure (PNG) of examples/flowcurve and
 # examples/constraint2d, through the Snakemake workflow of this folder (Snakefile).
 #   examples/flowcurve/make_study.sh [ci|reduced|full] [snakemake options...]
-# reduced (default): ~25-45 min on 2 free cores; ci: seconds (figures in figures_ci/);
+# reduced (default): ~20 min on 2 idle cores (measured 19.6); ci: seconds (figures in figures_ci/);
 # full: see examples/flowcurve/README.md (meant for a cluster: --profile examples/workflow/slurm).
 # Finished points (runs_STUDY/POINT/done.json) are never rerun, so an interrupted study
 # resumes where it stopped; a finished study only redraws what is missing (seconds).
