@@ -12,14 +12,15 @@
 #      `mpirun -np 2 <prefix>/bin/lmp -in in.shear_phi0.55` (plugin from LAMMPS_PLUGIN_PATH);
 #   4. the whole test suite of the plugin-only build (kernels, the LAMMPS-facing tests, the
 #      examples against their reference logs, the install test) with that LAMMPS.
-# When that source cannot be obtained, prints a loud SKIPPED line and exits 0.
+# When that source cannot be obtained the step fails (and so does CI), unless the user opts out
+# with LUBECLM_SKIP_COMPAT=1: then it prints a loud SKIPPED line and exits 0.
 #
 # To keep a cold CI run short, this LAMMPS is compiled at -O0 (its objects are made once and
 # then come from ccache) with only those four packages, without OPENMP: the /omp style is then
 # compiled against this LAMMPS's headers as an API check but not run. The plugin is always
 # compiled at -O3.
 #
-# Environment: LUBECLM_COMPAT_VERSION (default 20260704+dfsg-2), LUBECLM_EXAMPLE_ARGS (extra
+# Environment: LUBECLM_SKIP_COMPAT=1 (skip this step), LUBECLM_COMPAT_VERSION (default 20260704+dfsg-2), LUBECLM_EXAMPLE_ARGS (extra
 # -var arguments of the example run in step 3; default: its full size N = 1000 at strain 0.05).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,12 +35,20 @@ export CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
+banner() {
+  echo "################################################################################"
+  echo "$1"
+  echo "################################################################################"
+}
+if [ "${LUBECLM_SKIP_COMPAT:-0}" = 1 ]; then
+  banner "SKIPPED: compatibility step (LUBECLM_SKIP_COMPAT=1)"
+  exit 0
+fi
 if ! fetch_out=$(bash scripts/fetch-lammps.sh "$version" 2>&1); then
   echo "$fetch_out" | tail -n 3
-  echo "################################################################################"
-  echo "SKIPPED: compatibility step: the LAMMPS $version source could not be obtained"
-  echo "################################################################################"
-  exit 0
+  banner "FAILED: compatibility step: the LAMMPS $version source could not be obtained
+(set LUBECLM_SKIP_COMPAT=1 to skip this step on purpose)"
+  exit 1
 fi
 src=$(echo "$fetch_out" | tail -n 1)
 substep() {

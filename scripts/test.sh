@@ -3,7 +3,7 @@
 # Build everything (scripts/build.sh) and run the whole test suite, then the robustness steps
 # (doc/robustness.rst): the sanitizer build and its run (scripts/sanitize.sh), valgrind
 # memcheck of a short run (scripts/memcheck.sh), and the suite against LAMMPS 4 Jul 2026
-# (scripts/compat.sh, "SKIPPED: ..." when that source cannot be obtained).
+# (scripts/compat.sh; it fails when that source cannot be obtained, unless LUBECLM_SKIP_COMPAT=1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 step() {

@@ -106,7 +106,7 @@ endfunction()
 set(shear_dir ${LUBECLM_EXAMPLES}/shear)
 lubeclm_example_test(shear_phi0.55 shear in.shear_phi0.55
   "${shear_dir}/in.shear_phi0.55;${shear_dir}/in.packing;${shear_dir}/in.measure"
-  -var N 300 -var strain 0.01)
+  -var N 300 -var strain 0.01 -var nout 200)
 set(example_vars -var exdir ${LUBECLM_EXAMPLES}
     -var params ${PROJECT_SOURCE_DIR}/potentials/ness_sun_2016.clm -var N 300)
 lubeclm_example_test(flowcurve.viscous flowcurve ${LUBECLM_EXAMPLES}/flowcurve/in.flowcurve NONE
@@ -115,13 +115,14 @@ lubeclm_example_test(flowcurve.onset_st1 flowcurve ${LUBECLM_EXAMPLES}/flowcurve
   ${example_vars} -var set onset_st1 -var gdot 3 -var strain 0.3 -var nout 100)
 lubeclm_example_test(flowcurve.onset_st300 flowcurve ${LUBECLM_EXAMPLES}/flowcurve/in.flowcurve
   NONE ${example_vars} -var set onset_st300 -var gdot 300 -var dt 3e-7 -var strain 0.036
-  -var nout 50)
+  -var nout 40)
 lubeclm_example_test(constraint2d constraint2d ${LUBECLM_EXAMPLES}/constraint2d/in.constraint2d
-  NONE ${example_vars} -var t1 0.002 -var t2 0.004 -var strain 0.006 -var nout 100)
+  NONE ${example_vars} -var t1 0.002 -var t2 0.004 -var strain 0.006 -var nout 40)
 set(stress_input ${LUBECLM_EXAMPLES}/stress_control/in.stress_control)
 foreach(control stress rate)
   lubeclm_example_test(stress_control.${control} stress_control ${stress_input} NONE
-    -var control ${control} -var strain 0.01 -var N 300 -var packing ${shear_dir}/in.packing)
+    -var control ${control} -var strain 0.01 -var N 300 -var nout 200
+    -var packing ${shear_dir}/in.packing)
 endforeach()
 # the comparer flags a perturbed log (0.1 % on one column after step 0)
 add_test(NAME compare_thermo_self_test
@@ -190,13 +191,18 @@ set_tests_properties(packaging_error_tables packaging_spdx packaging_python_scri
                      packaging_install_deps packaging_script_tools
                      PROPERTIES LABELS install TIMEOUT 300)
 
-# the long run above jamming (tests/long/long_run.py), short: phi = 0.60, friction on, 20000
-# steps, finite, largest overlap below the pair style's warning threshold 0.1 d_ij
+# the long run above jamming (tests/long/long_run.py) at CI size: N 300, phi = 0.58, kn 1e5,
+# friction on, 10^6 steps (strain 5, ~65 s): finite, largest overlap below 0.2 d_ij, and
+# stationary over strain 2.5-5; and the stationarity test itself on synthetic series
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/long)
 add_test(NAME long_run_short
          COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/long/long_run.py --lmp $<TARGET_FILE:lmp>
-                 --plugin $<TARGET_FILE:lubricateclmplugin> --N 300 --steps 20000 --phis 0.60
+                 --plugin $<TARGET_FILE:lubricateclmplugin> --N 300 --phis 0.58 --kn 1.0e5
+                 --max-overlap 0.2
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/long)
+add_test(NAME long_run_stationarity_selftest
+         COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/long/long_run.py --self-test)
+set_tests_properties(long_run_stationarity_selftest PROPERTIES LABELS unit TIMEOUT 120)
 
 # the studies' workflows (Snakemake, examples/*/Snakefile) at their CI size: the flow-curve
 # study on this machine (make_study.sh ci, then again: nothing reruns) and through a

@@ -40,7 +40,7 @@ ShearedState sheared(const std::string &coeff, const std::string &dt = "1e-4")
           "\nneighbor 0.1 bin\nneigh_modify delay 0 every 1 check yes\n"
           "velocity all ramp vx 0.0 $(0.5*ly) y 0.0 $(ly) sum no\n"
           "fix integrate all nve/sphere\nfix shear all deform 1 xy erate 0.5 remap v\n"
-          "timestep " + dt + "\nthermo 0\nrun 300 post no");
+          "timestep " + dt + "\nthermo 0\n" + SPRING_COMPUTES + "run 300 post no");
   return sheared_state(lmp, 0.5);
 }
 
@@ -76,6 +76,22 @@ TEST(ParameterFile, StiffSetEqualsNumericForm)
 {
   expect_identical(sheared("pair_coeff 1*2 1*2 " + param_file + " onset_st300", "3e-7"),
                    sheared("pair_coeff * * 1.0e11 2.857142857e10 1.0 47123889.80", "3e-7"));
+}
+
+// At set (c)'s own F_CL (4.7e7) no contact is frictional in these 300 steps, so its kt and mu
+// play no part above; with F_CL lowered the set's kt and mu act, and must be the documented ones
+TEST(ParameterFile, StiffSetFrictionValues)
+{
+  const ShearedState file =
+      sheared("pair_coeff * * " + param_file + " onset_st300 fcl 1e-3", "3e-7");
+  ASSERT_GE(file.frictional, 20.0) << "the comparison needs frictional contacts with springs";
+  EXPECT_GT(file.spring_force, 0.0);
+  const ShearedState numeric = sheared("pair_coeff * * 1.0e11 2.857142857e10 1.0 1e-3", "3e-7");
+  expect_identical(file, numeric);
+  EXPECT_EQ(file.frictional, numeric.frictional);
+  // another kt or another mu changes the run
+  EXPECT_NE(file.f, sheared("pair_coeff * * 1.0e11 1.0e10 1.0 1e-3", "3e-7").f);
+  EXPECT_NE(file.f, sheared("pair_coeff * * 1.0e11 2.857142857e10 0.5 1e-3", "3e-7").f);
 }
 
 namespace {

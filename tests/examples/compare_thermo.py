@@ -28,6 +28,10 @@ without contacts, -2e-8) is round-off, not a measurement: it passes whatever its
 digits. The examples run in LJ units with lengths of order 1, so 1e-7 is far
 below every quantity they report.
 
+Every run that takes steps must print at least MIN_ROWS = 10 thermo rows, in the
+reference and in the rerun: a comparison of two or three rows checks the start and
+the end and nothing between (a `run 0` prints its one row).
+
     compare_thermo.py --write --ref LOG ...   (re)writes the reference instead
 """
 
@@ -40,6 +44,7 @@ import sys
 RTOL = 2e-4
 ATOL = 1e-4
 FLOOR = 1e-7
+MIN_ROWS = 10
 
 
 def steady_scale(rows, k):
@@ -67,8 +72,16 @@ def thermo_tables(path):
     return tables
 
 
+def too_few_rows(tables, what):
+    """A problem for every run that takes steps but prints fewer than MIN_ROWS rows."""
+    return [f"{what}, run {t}: {len(rows)} thermo rows for steps {int(rows[0][0])}-"
+            f"{int(rows[-1][0])}, fewer than {MIN_ROWS} (lower the thermo interval)"
+            for t, (cols, rows) in enumerate(tables)
+            if rows and rows[-1][0] != rows[0][0] and len(rows) < MIN_ROWS]
+
+
 def compare(ref, new):
-    problems = []
+    problems = too_few_rows(ref, "reference") + too_few_rows(new, "rerun")
     if len(ref) != len(new):
         return [f"{len(new)} thermo tables, reference has {len(ref)}"]
     for t, ((rc, rr), (nc, nr)) in enumerate(zip(ref, new)):
@@ -119,6 +132,9 @@ def main():
     if "ERROR" in text or "nan" in text.lower().split():
         sys.exit(f"the run reported an error or NaN: see {log}")
     if args.write:
+        short = too_few_rows(thermo_tables(log), "new reference")
+        if short:
+            sys.exit("\n".join(short))
         shutil.copy(log, args.ref)
         print(f"wrote {args.ref}")
         return

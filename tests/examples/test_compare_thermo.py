@@ -5,7 +5,8 @@
 for every reference log of the examples, each column of the last run shifted by 0.1 % on
 every row after step 0 (and a single row shifted by 0.1 %) is reported, while the
 unperturbed log and values changed below the printed precision pass; round-off values
-below the floor pass whatever their digits.
+below the floor pass whatever their digits; a run with steps but fewer than 10 thermo rows
+is flagged, a one-row `run 0` is not.
 
     test_compare_thermo.py compare_thermo.py EXAMPLES_DIR
 """
@@ -67,16 +68,27 @@ def main():
             # a change below the printed precision (1e-6 relative) passes
             if ct.compare(ref, perturbed(ref, t, k, 1 + 1e-6)):
                 failures.append(f"{name}: a 1e-6 relative change of {col} fails")
+    def table(col, values):    # one run, a row every 100 steps
+        return [(["Step", col], [[100 * i, v] for i, v in enumerate(values)])]
     # round-off values pass; a value above the floor does not
-    tables = [(["Step", "gap"], [[0, -5.5e-10], [100, 3e-12]])]
-    if ct.compare(tables, [(["Step", "gap"], [[0, -4e-13], [100, -8e-11]])]):
+    gap = table("gap", [-5.5e-10] + [3e-12] * 10)
+    if ct.compare(gap, table("gap", [-4e-13] + [-8e-11] * 10)):
         failures.append("round-off values below the floor were flagged")
-    if not ct.compare(tables, [(["Step", "gap"], [[0, -5.5e-10], [100, 1e-3]])]):
+    if not ct.compare(gap, table("gap", [-5.5e-10] + [3e-12] * 9 + [1e-3])):
         failures.append("a value above the floor was not compared")
     # the steady-state scale, not the step-0 peak: 382 at step 0, ~36 after
-    peak = [(["Step", "eta"], [[0, 382.87], [1000, 34.797], [2000, 36.892]])]
+    peak = table("eta", [382.87] + [34.797, 36.892] * 5)
     if not ct.compare(peak, perturbed(peak, 0, 1, 1.002)):
         failures.append("a 0.2 % shift after a large step-0 transient passes")
+    # at least 10 rows per run that takes steps, in the reference and in the rerun
+    short = table("eta", [382.87, 34.797, 36.892])
+    if not ct.compare(short, short):
+        failures.append("a run with steps and only 3 thermo rows passes")
+    if not ct.compare(peak, [(c, r[:9]) for c, r in peak]):
+        failures.append("a rerun with 9 of the reference's 11 rows passes")
+    single = table("gap", [-5.5e-10])
+    if ct.compare(single, single):
+        failures.append("a one-row run 0 is flagged")
     if checked < 20:
         failures.append(f"only {checked} columns checked")
     if failures:

@@ -10,6 +10,7 @@ add_executable(test_model
   test_fit.cpp
   test_parameters.cpp
   test_cli.cpp
+  test_cli_values.cpp
 )
 target_link_libraries(test_model PRIVATE lubeclm_model GTest::gtest GTest::gtest_main)
 target_compile_options(test_model PRIVATE -Wall -Wextra)
