@@ -3,6 +3,7 @@
 // with a check of the message (doc/pair_lubricate_clm.rst, "Errors").
 
 #include "lammps_session.h"
+#include "library.h"
 
 #include <gtest/gtest.h>
 
@@ -234,8 +235,9 @@ TEST(PairWarnings, DeepOverlapOncePerRun)
 
 TEST(PairWarnings, RunZeroUnderFixDeformRemapV)
 {
-  // fix deform sets domain->h_rate to 0 in a run of 0 steps: ghost velocities across the
-  // sheared boundary lose the shear jump, so run 0 warns; run 1 and remap x do not
+  // fix deform sets domain->h_rate to 0 in a run of 0 steps (LAMMPS 4 Feb 2025: every style;
+  // 4 Jul 2026: final, delta and vel, not erate): ghost velocities across the sheared
+  // boundary lose the shear jump, so run 0 warns; run 1, remap x and a kept rate do not
   const std::string sheared =
       "units lj\natom_style sphere\natom_modify map array\n"
       "region box prism -4 4 -4 4 -4 4 0 0 0\ncreate_box 1 box\n"
@@ -244,9 +246,19 @@ TEST(PairWarnings, RunZeroUnderFixDeformRemapV)
       "comm_modify vel yes\npair_style lubricate/clm 1.0\npair_coeff * * 1000 500 1 1\n"
       "fix integrate all nve/sphere\ntimestep 1e-4\n";
   const std::string message = "in a run of 0 steps fix deform sets the deformation rate to zero";
-  const std::string remap_v = sheared + "fix shear all deform 1 xy erate 0.1 remap v\n";
+  const std::string remap_v = sheared + "fix shear all deform 1 xy final 0.4 remap v\n";
   EXPECT_NE(log_of(remap_v + "run 0", "run0_v").find(message), std::string::npos);
   EXPECT_EQ(log_of(remap_v + "run 1", "run1_v").find(message), std::string::npos);
+  int version = 0;
+  {
+    LammpsSession lmp;
+    version = lammps_version(lmp.handle());
+  }
+  const bool erate_zeroed = version < 20260704;
+  const std::string erate = sheared + "fix shear all deform 1 xy erate 0.1 remap v\n";
+  EXPECT_EQ(log_of(erate + "run 0", "run0_erate").find(message) != std::string::npos,
+            erate_zeroed)
+      << "LAMMPS " << version;
   EXPECT_EQ(log_of(sheared + "fix shear all deform 1 xy erate 0.1 remap x\nrun 0", "run0_x")
                 .find(message),
             std::string::npos);

@@ -502,7 +502,8 @@ void PairLubricateCLM::init_style()
 
 /* ----------------------------------------------------------------------
    fix deform computes its rate as (change over the run) / (length of the
-   run), so in a run of 0 steps it sets domain->h_rate to zero; with remap v
+   run), so in a run of 0 steps it sets domain->h_rate to zero (LAMMPS
+   4 Feb 2025: every style; 4 Jul 2026: final, delta, vel); with remap v
    the ghost atoms across the sheared boundary then carry no shear velocity
    and every lubricated pair across it sees a relative velocity wrong by the
    shear rate times the box height: the forces and stresses of that run 0
