@@ -101,15 +101,30 @@ def main():
     if start[0] != last[0] or start[1] != last[1]:
         fail(f"the continued run starts at step/strain {start[:2]}, the first run ended at {last[:2]}")
     # the same strain in one run: the continuation follows it (to 1e-3: round-off after the
-    # restart, which reorders the atoms, grows to ~1e-5 in 2000 steps)
-    run("-in", "in.shear_phi0.55", "-var", "N", "300", "-var", "strain", "0.02", "-log", "whole.log")
+    # restart, which reorders the atoms, grows to ~1e-4 in 2000 steps); the contact counts
+    # to one contact (2/N in Z, one contact's share in f): a contact whose normal force
+    # sits at F_CL can switch class on round-off
+    n_atoms = 300
+    run("-in", "in.shear_phi0.55", "-var", "N", str(n_atoms), "-var", "strain", "0.02",
+        "-log", "whole.log")
     whole = {row[0]: row for row in thermo_lines(work / "whole.log")[-1]}
     if end[0] not in whole:
         fail(f"the continued run ended at step {end[0]}, the uninterrupted one has no such step")
-    for a_, b_ in zip(end[1:], whole[end[0]][1:]):
+    names = [l.split() for l in (work / "whole.log").read_text().splitlines()
+             if l.split()[:1] == ["Step"]][-1]
+    row = dict(zip(names, (float(v) for v in whole[end[0]])))
+    contacts = 0.5 * n_atoms * (row.get("v_Z_fl", 0.0) + row.get("v_Z_fr", 0.0))
+    for name, a_, b_ in zip(names[1:], end[1:], whole[end[0]][1:]):
         x, y = float(a_), float(b_)
-        if abs(x - y) > 1e-3 * max(abs(x), abs(y)) + 1e-12:
-            fail(f"step {end[0]}: continued {end} != uninterrupted {whole[end[0]]}")
+        if name in ("v_Z_fl", "v_Z_fr"):
+            tol = 1.01 * 2.0 / n_atoms    # 1 % for the 5 printed digits
+        elif name == "v_f_fr":
+            tol = 1.01 / max(contacts - 1.0, 1.0)
+        else:
+            tol = 1e-3 * max(abs(x), abs(y)) + 1e-12
+        if abs(x - y) > tol:
+            fail(f"step {end[0]}: {name} continued {x} != uninterrupted {y} (tolerance {tol:.3g}); "
+                 f"rows {end} and {whole[end[0]]}")
     print(f"test_install: layout of {len(layout)} files, example and continuation ran "
           f"(step {end[0]}: {' '.join(end[1:4])})")
     return 0
