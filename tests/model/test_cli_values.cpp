@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <sstream>
 #include <string>
@@ -109,25 +110,36 @@ void expect_state_row(const Csv& csv, std::size_t row, const CurvePoint& point,
 
 const std::vector<double> rates = {0.01, 0.1, 1.0};  // --range 0.01:1:3
 
+// The library at the example parameters: what the tool should have computed.
+struct Library {
+  ModelParameters p = example_parameters();
+  ConstitutiveModel model{p};
+  FlowCurve curve{model};
+};
+
+// The library's states at each (phi, imposed rate), in the order the tool writes them.
+template <class Visit>
+void for_each_rate(const Library& lib, std::initializer_list<double> phis, Visit visit) {
+  for (double phi : phis) {
+    const SweptCurve swept = lib.curve.sweep(phi);
+    for (double rate : rates) visit(rate, lib.curve.at_rate(phi, rate * lib.p.gdot_0(), swept));
+  }
+}
+
 TEST(CliValues, FlowAtImposedRateEqualsTheLibrary) {
   const Csv csv = run_csv("flow --params '" + params_file +
                               "' --phi 0.55,0.575 --control rate --range 0.01:1:3",
                           "rate");
-  const ModelParameters p = example_parameters();
-  const ConstitutiveModel model(p);
-  const FlowCurve curve(model);
+  const Library lib;
   std::size_t row = 0;
-  for (double phi : {0.55, 0.575}) {
-    const SweptCurve swept = curve.sweep(phi);
-    for (double rate : rates) {
-      for (const CurvePoint& point : curve.at_rate(phi, rate * p.gdot_0(), swept)) {
-        ASSERT_LT(row, csv.rows.size());
-        expect_state_row(csv, row, point, p);
-        EXPECT_NEAR(csv.num(row, "gdot_over_gdot0"), rate, 1e-9 * rate);  // the imposed rate
-        ++row;
-      }
+  for_each_rate(lib, {0.55, 0.575}, [&](double rate, const std::vector<CurvePoint>& points) {
+    for (const CurvePoint& point : points) {
+      ASSERT_LT(row, csv.rows.size());
+      expect_state_row(csv, row, point, lib.p);
+      EXPECT_NEAR(csv.num(row, "gdot_over_gdot0"), rate, 1e-9 * rate);  // the imposed rate
+      ++row;
     }
-  }
+  });
   EXPECT_EQ(row, csv.rows.size());
   EXPECT_GE(row, 6u);
 }
@@ -156,48 +168,40 @@ TEST(CliValues, FlowAtImposedStressEqualsTheLibrary) {
 
 TEST(CliValues, FlowSweepEqualsTheLibraryCurve) {
   const Csv csv = run_csv("flow --params '" + params_file + "' --phi 0.56", "sweep");
-  const ModelParameters p = example_parameters();
-  const ConstitutiveModel model(p);
-  const SweptCurve swept = FlowCurve(model).sweep(0.56);
+  const Library lib;
+  const SweptCurve swept = lib.curve.sweep(0.56);
   ASSERT_EQ(csv.rows.size(), swept.points.size());
   for (std::size_t row = 0; row < csv.rows.size(); ++row)
-    expect_state_row(csv, row, swept.points[row], p);
+    expect_state_row(csv, row, swept.points[row], lib.p);
 }
 
 TEST(CliValues, RegimeColumnsAreTheLibraryClassification) {
   const Csv csv = run_csv("regime --params '" + params_file +
                               "' --phi-range 0.5:0.66:3 --rate-range 0.01:1:3",
                           "regime");
-  const ModelParameters p = example_parameters();
-  const ConstitutiveModel model(p);
-  const FlowCurve curve(model);
+  const Library lib;
   std::size_t row = 0;
   std::map<std::string, int> seen;
-  for (double phi : {0.5, 0.58, 0.66}) {
-    const SweptCurve swept = curve.sweep(phi);
-    for (double rate : rates) {
-      const auto points = curve.at_rate(phi, rate * p.gdot_0(), swept);
-      if (points.empty()) {
-        ASSERT_LT(row, csv.rows.size());
-        EXPECT_EQ(csv.rows[row][csv.col("regime")], "none");
-        EXPECT_EQ(csv.rows[row][csv.col("n_solutions")], "0");
-        ++row;
-      }
-      for (const CurvePoint& point : points) {
-        ASSERT_LT(row, csv.rows.size());
-        expect_state_row(csv, row, point, p);
-        const FlowRegime r = classify(point.state, p);
-        const std::string regime = csv.rows[row][csv.col("regime")];
-        EXPECT_EQ(regime, to_string(r.mechanism)) << "row " << row;
-        EXPECT_EQ(csv.rows[row][csv.col("friction")], r.frictional ? "frictional" : "frictionless");
-        EXPECT_EQ(csv.rows[row][csv.col("jamming")], to_string(r.jamming));
-        EXPECT_EQ(std::stoi(csv.rows[row][csv.col("n_solutions")]),
-                  static_cast<int>(points.size()));
-        ++seen[regime];
-        ++row;
-      }
+  for_each_rate(lib, {0.5, 0.58, 0.66}, [&](double, const std::vector<CurvePoint>& points) {
+    if (points.empty()) {
+      ASSERT_LT(row, csv.rows.size());
+      EXPECT_EQ(csv.rows[row][csv.col("regime")], "none");
+      EXPECT_EQ(csv.rows[row][csv.col("n_solutions")], "0");
+      ++row;
     }
-  }
+    for (const CurvePoint& point : points) {
+      ASSERT_LT(row, csv.rows.size());
+      expect_state_row(csv, row, point, lib.p);
+      const FlowRegime r = classify(point.state, lib.p);
+      const std::string regime = csv.rows[row][csv.col("regime")];
+      EXPECT_EQ(regime, to_string(r.mechanism)) << "row " << row;
+      EXPECT_EQ(csv.rows[row][csv.col("friction")], r.frictional ? "frictional" : "frictionless");
+      EXPECT_EQ(csv.rows[row][csv.col("jamming")], to_string(r.jamming));
+      EXPECT_EQ(std::stoi(csv.rows[row][csv.col("n_solutions")]), static_cast<int>(points.size()));
+      ++seen[regime];
+      ++row;
+    }
+  });
   EXPECT_EQ(row, csv.rows.size());
   EXPECT_GE(seen.size(), 2u) << "the grid should cross at least two regimes";
 }
