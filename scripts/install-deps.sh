@@ -14,7 +14,7 @@ needs() {
   echo "  compiler wrappers (Open MPI or MPICH), FFTW3 (superbuild), GoogleTest (tests), GSL"
   echo "  (lubeclm-model), ccache (optional), xz and awk (fetching the pinned LAMMPS source),"
   echo "  Python 3 with numpy, scipy and matplotlib (analysis scripts, some tests), valgrind"
-  echo "  (scripts/memcheck.sh). The superbuild fetches its LAMMPS source from Debian's archive:"
+  echo "  (scripts/memcheck.sh), git (scripts/mutants.sh). The superbuild fetches its LAMMPS source from Debian's archive:"
   echo "  elsewhere give a source tree with -DLAMMPS_SOURCE_DIR, or build the plugin alone"
   echo "  against your LAMMPS (README, \"Use with your own LAMMPS\")."
 }
@@ -43,6 +43,7 @@ packages=(
   libgsl-dev
   python3 python3-numpy python3-scipy python3-matplotlib python3-yaml
   valgrind
+  git                            # scripts/mutants.sh copies the checkout with git ls-files
   snakemake                      # the studies' workflows (examples/*/Snakefile)
   slurm-wlm munge                # the single-node Slurm of tests/workflow/slurm_study.sh
 )

@@ -48,8 +48,10 @@ tree=build-mutants/tree
 bld=build-mutants/build
 rm -rf "$tree"
 mkdir -p "$tree"
-# -a: unchanged files keep their times, so a rerun rebuilds only what changed
-cp -a CMakeLists.txt cmake src tests examples potentials "$tree/"
+# every file of the checkout that git tracks or would track (working-tree versions; no
+# build folders or study runs); tar keeps the times, so a rerun rebuilds only what changed
+git ls-files -z --cached --others --exclude-standard |
+  tar --null -T - --ignore-failed-read -cf - | tar -xf - -C "$tree"
 # the files the mutants touch get a new time: an interrupted run may have left a mutant's
 # objects behind (recompiling the original is a ccache hit)
 for m in "${MUTANTS[@]}"; do touch "$tree/$(cut -d'|' -f2 <<<"$m")"; done
