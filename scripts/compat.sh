@@ -20,8 +20,9 @@
 # compiled against this LAMMPS's headers as an API check but not run. The plugin is always
 # compiled at -O3.
 #
-# Environment: LUBECLM_SKIP_COMPAT=1 (skip this step), LUBECLM_COMPAT_VERSION (default 20260704+dfsg-2), LUBECLM_EXAMPLE_ARGS (extra
-# -var arguments of the example run in step 3; default: its full size N = 1000 at strain 0.05).
+# Environment: LUBECLM_SKIP_COMPAT=1 (skip this step), LUBECLM_COMPAT_VERSION (default
+# 20260704+dfsg-2), LUBECLM_EXAMPLE_ARGS (extra -var arguments of the example run in step 3;
+# default: its full size N = 1000 at strain 0.05).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 version=${LUBECLM_COMPAT_VERSION:-20260704+dfsg-2}

@@ -83,7 +83,7 @@ def too_few_rows(tables, what):
 def compare(ref, new):
     problems = too_few_rows(ref, "reference") + too_few_rows(new, "rerun")
     if len(ref) != len(new):
-        return [f"{len(new)} thermo tables, reference has {len(ref)}"]
+        return problems + [f"{len(new)} thermo tables, reference has {len(ref)}"]
     for t, ((rc, rr), (nc, nr)) in enumerate(zip(ref, new)):
         if rc != nc:
             problems.append(f"run {t}: columns {nc} differ from the reference {rc}")

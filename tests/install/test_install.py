@@ -19,13 +19,16 @@ def fail(message):
     sys.exit(1)
 
 
-def thermo_lines(log):
-    """Thermo rows (step first) of every run in a LAMMPS log."""
+def thermo_lines(log, header=None):
+    """Thermo rows (step first) of every run in a LAMMPS log; the column names of each run
+    are appended to `header` when a list is given."""
     rows, reading = [], False
     for line in log.read_text().splitlines():
         words = line.split()
         if words[:1] == ["Step"]:
             reading, rows = True, rows + [[]]
+            if header is not None:
+                header.append(words)
             continue
         if reading and words[:1] == ["Loop"]:
             reading = False
@@ -107,11 +110,11 @@ def main():
     n_atoms = 300
     run("-in", "in.shear_phi0.55", "-var", "N", str(n_atoms), "-var", "strain", "0.02",
         "-log", "whole.log")
-    whole = {row[0]: row for row in thermo_lines(work / "whole.log")[-1]}
+    headers = []
+    whole = {row[0]: row for row in thermo_lines(work / "whole.log", headers)[-1]}
     if end[0] not in whole:
         fail(f"the continued run ended at step {end[0]}, the uninterrupted one has no such step")
-    names = [l.split() for l in (work / "whole.log").read_text().splitlines()
-             if l.split()[:1] == ["Step"]][-1]
+    names = headers[-1]
     row = dict(zip(names, (float(v) for v in whole[end[0]])))
     contacts = 0.5 * n_atoms * (row.get("v_Z_fl", 0.0) + row.get("v_Z_fr", 0.0))
     for name, a_, b_ in zip(names[1:], end[1:], whole[end[0]][1:]):

@@ -114,8 +114,6 @@ def self_test():
 
 
 def main():
-    if sys.argv[1:] == ["--self-test"]:
-        return self_test()
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp"))
     ap.add_argument("--plugin", default=os.path.join(ROOT, "build", "lubricateclmplugin.so"))
@@ -127,7 +125,11 @@ def main():
     ap.add_argument("--max-overlap", type=float, default=0.1,
                     help="fail above this overlap / d_ij (the pair style's warning threshold)")
     ap.add_argument("--workdir", default=".")
+    ap.add_argument("--self-test", action="store_true",
+                    help="only check the stationarity test on synthetic series")
     args = ap.parse_args()
+    if args.self_test:
+        return self_test()
 
     ok = True
     print("| phi | kn | N | steps | strain | max overlap/d_ij | ke min..max | pe min..max | sigma_xy min..max | wall s |")
