@@ -68,16 +68,16 @@ def colours_of(phis):
     return dict(zip(phis, plt.cm.viridis(np.linspace(0.0, 0.9, len(phis)))))
 
 
-def model_rows(tool, phis, st0):
+def model_rows(tool, phis, st0, params=MODEL_PARAMS):
     if not phis or not tool or not os.path.exists(tool):
         return None
-    p = plot_model.read_parameters(tool, MODEL_PARAMS)
+    p = plot_model.read_parameters(tool, params)
     eta_f = math.sqrt(p["rho"] * p["F_CL"] / (1.5 * math.pi * st0))
-    return plot_model.run_tool(tool, MODEL_PARAMS, ["flow", "--set", "eta_f=%.10g" % eta_f,
+    return plot_model.run_tool(tool, params, ["flow", "--set", "eta_f=%.10g" % eta_f,
                                                     "--phi", ",".join("%g" % q for q in phis)])
 
 
-def flow_curves(rows, tool, out):
+def flow_curves(rows, tool, out, params=MODEL_PARAMS):
     fig, axes = plt.subplots(1, 3, figsize=(13.0, 4.2))
     for ax, regime in zip(axes, "abc"):
         pts = select(rows, regime=regime, hmax=0.05)
@@ -85,7 +85,7 @@ def flow_curves(rows, tool, out):
         col = colours_of(phis)
         st0 = ST0[regime]
         x_of = (lambda r: r["gdot_over_gdot0"]) if regime == "a" else (lambda r: r["St"])
-        model = model_rows(tool, phis, st0)
+        model = model_rows(tool, phis, st0, params)
         if model:
             for phi in phis:
                 for x, y, stable in plot_model.branches(model, phi):
@@ -108,8 +108,10 @@ def flow_curves(rows, tool, out):
         ax.set(xscale="log", yscale="log", title=TITLE[regime])
         ax.legend(fontsize=8, loc="upper left")
     axes[0].set_ylabel(r"$\eta_r = \sigma_{xy}/\eta_f\dot\gamma$")
-    fig.suptitle("DEM (points, block-averaging errors) and constitutive model (lines, "
-                 "placeholder constants; dashed: unstable branch)", fontsize=9)
+    fitted = os.path.abspath(params) != os.path.abspath(MODEL_PARAMS)
+    fig.suptitle("DEM (points, standard errors) and constitutive model (lines, %s; dashed: "
+                 "unstable branch)" % ("fitted constants, " + os.path.basename(params) if fitted
+                                       else "placeholder constants"), fontsize=9)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -301,6 +303,8 @@ def main():
     ap.add_argument("--runs", default=os.path.join(HERE, "runs_reduced"))
     ap.add_argument("--tool", default=os.path.join(REPO, "build", "lubeclm-model"))
     ap.add_argument("--outdir", default=HERE, help="folder of the PNGs (default: here)")
+    ap.add_argument("--params", default=MODEL_PARAMS,
+                    help="constants of the model lines (default: ../model/ness_sun_2016.params)")
     ap.add_argument("--constraint2d-png",
                     default=os.path.join(HERE, "..", "constraint2d", "stress_vs_time.png"))
     ap.add_argument("--only", choices=FIGURES,
@@ -311,7 +315,7 @@ def main():
     os.makedirs(args.outdir, exist_ok=True)
     rows = read_rows(args.csv)
     written = []
-    for name, fn in [("flow_curves.png", lambda o: flow_curves(rows, args.tool, o)),
+    for name, fn in [("flow_curves.png", lambda o: flow_curves(rows, args.tool, o, args.params)),
                      ("viscosity_vs_phi.png", lambda o: viscosity_vs_phi(rows, o)),
                      ("contact_normal_tangential.png", lambda o: normal_tangential(rows, o))]:
         if want(name[:-4]):

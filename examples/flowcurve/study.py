@@ -55,6 +55,7 @@ def study_of(config):
                 rates={k: fl(config["rates"].get(k, [])) for k in REGIMES},
                 phis={k: fl(config["phis"].get(k, [])) for k in REGIMES},
                 limit_phis=fl(config.get("limit_phis", [])), hmax=fl(config.get("hmax", [])),
+                force_pdf=bool(config.get("force_pdf", False)),
                 only=list(config.get("only", ["a", "b", "c", "hmax", "constraint2d"])),
                 constraint2d=dict(t1=float(c2d.get("t1", 1.0)), t2=float(c2d.get("t2", 2.0)),
                                   strain=float(c2d.get("strain", 3.0)),
@@ -91,6 +92,10 @@ def flow_point(regime, phi, rate, seed, study, sets, hmax=0.05):
     var = dict(set=r["set"], gdot=fmt(gdot), fcl=repr(fcl), phi=fmt(phi), N=study["N"],
                seed=seed, strain=study["strain"], dt=r["dt"], nout=nout, hmax=hmax,
                vcorr=1 if hmax == 0.05 else 0)    # c(r)'s ghost cut-off is set for the skin 0.1
+    if study.get("force_pdf") and regime == "a":
+        # the contact forces of the steady state, every strain 0.25 after the discarded start
+        var.update(fdump=round(0.25 / (gdot * r["dt"])),
+                   fdelay=round(study["discard"] / (gdot * r["dt"])))
     return dict(name=name, kind="flow", regime=regime, set=r["set"], phi=phi, rate=rate,
                 St=gdot / ETA_F, hmax=hmax, seed=seed, N=study["N"], strain=study["strain"],
                 discard=study["discard"], steps=steps, input="flowcurve/in.flowcurve", var=var)
@@ -166,10 +171,11 @@ def rows_of(summaries):
     for key in sorted(groups):
         items = sorted(groups[key], key=lambda t: t[0]["seed"])
         p = items[0][0]
+        columns = COLUMNS + [c for c in ("pdf_b", "pdf_c") if all(c in s for _, s, _ in items)]
         row = dict(regime=p["regime"], set=p["set"], phi=p["phi"], gdot_over_gdot0=p["rate"],
                    St=p["St"], hmax=p["hmax"], N=p["N"], seeds=len(items), strain=p["strain"],
                    discard=p["discard"])
-        for c in COLUMNS:
+        for c in columns:
             means = [s[c][0] for _, s, _ in items]
             ses = [s[c][1] for _, s, _ in items]
             n = len(items)
@@ -187,7 +193,8 @@ def rows_of(summaries):
 
 def write_csv(rows, path):
     with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        names = list(dict.fromkeys(k for r in rows for k in r))    # pdf_* of regime (a) only
+        w = csv.DictWriter(f, fieldnames=names, restval="")
         w.writeheader()
         for r in rows:
             w.writerow({k: (("%.6g" % v) if isinstance(v, float) else v) for k, v in r.items()})

@@ -10,7 +10,10 @@ of the block means / sqrt(blocks) (block averaging: blocks longer than the
 correlation strain of the stress, ~0.1, are nearly independent). D_x is the slope
 of <x^2> against strain over the same window (../analysis/msd_fit.py), xi the fit
 of c(r) = k exp(-r/xi) to the windows of c(r) that start after --discard
-(../analysis/vcorr_fit.py); their errors are those of the fits.
+(../analysis/vcorr_fit.py); their errors are those of the fits. Where the run wrote the
+contact forces of its steady state (contact_forces.dump, in.flowcurve's fdump), pdf_b and
+pdf_c are the constants of the contact-force PDF of theta = |F_c|/(P d^2), P the window's
+mean pressure (../analysis/force_pdf.py; errors from its fit).
 
     summarize.py RUNDIR [--tag point] [--discard 1.0] [--blocks 10] [--csv FILE]
 
@@ -30,6 +33,7 @@ except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy
              "or scripts/install-deps.sh)")
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "analysis"))
+import force_pdf  # noqa: E402
 import msd_fit  # noqa: E402
 import vcorr_fit  # noqa: E402
 
@@ -76,6 +80,12 @@ def summarize(rundir, tag="point", discard=1.0, blocks=10):
     out["xi"] = (np.nan, np.nan)
     if os.path.exists(vpath):
         out["xi"] = fit_xi(vpath, data, discard)
+    fpath = os.path.join(rundir, "contact_forces.dump")
+    if os.path.exists(fpath):
+        rows = force_pdf.read_dump_local(fpath)
+        theta = np.hypot(rows[:, -2], rows[:, -1]) / out["P"][0]
+        b, c, err, _, _ = force_pdf.fit(theta)
+        out["pdf_b"], out["pdf_c"] = (b, err[0]), (c, err[1])
     return out
 
 

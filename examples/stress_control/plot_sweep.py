@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-2.0-only
 """Plot sweep.csv (sweep.py): gdot/gdot_0 and eta_r against sigma_xy/P*, imposed
-stress and imposed rate, with the constitutive model's S-curve
-(lubeclm-model flow --control pressure: the whole curve, stable and unstable).
+stress and imposed rate (runs of several packings combined: mean and standard error of
+their spread), with the constitutive model's S-curve (lubeclm-model flow --control
+pressure: the whole curve, stable and unstable) and, with --flowcurve, the rate-controlled
+flow curve of the same phi from a study CSV of ../flowcurve (regime (a)).
 
     ./plot_sweep.py sweep.csv --model ../../build/lubeclm-model --phi 0.56
+    ./plot_sweep.py scurve_phi0.57.csv --phi 0.57 --flowcurve ../flowcurve/results_fit.csv
 """
 import argparse
 import csv
@@ -24,6 +27,22 @@ except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy
              "or scripts/install-deps.sh)")
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import sweep  # noqa: E402
+
+
+def flowcurve_points(path, phi):
+    """Regime-(a) rows of a flow-curve study CSV at phi, as sweep rows at imposed rate:
+    sigma_xy/P* = eta_r (gdot/gdot_0) / (1.5 pi) in the viscous units of the study."""
+    out = []
+    for r in csv.DictReader(open(path)):
+        if r["regime"] != "a" or abs(float(r["phi"]) - phi) > 1e-9 or float(r["hmax"]) != 0.05:
+            continue
+        rate, eta, se = float(r["gdot_over_gdot0"]), float(r["eta_r"]), float(r["eta_r_se"])
+        out.append(dict(sigma_hat=eta * rate / (1.5 * 3.141592653589793),
+                        sigma_hat_err=se * rate / (1.5 * 3.141592653589793), rate_hat=rate,
+                        rate_hat_err=0.0, eta_r=eta, eta_r_err=se, seeds=r["seeds"], N=r["N"]))
+    return out
 
 
 def model_curve(model, params, phi):
@@ -49,12 +68,21 @@ def main():
     p.add_argument("--params", default=os.path.join(HERE, "../model/ness_sun_2016.params"))
     p.add_argument("--phi", type=float, default=0.56)
     p.add_argument("--output", default=None, help="PNG (default: next to the CSV)")
+    p.add_argument("--flowcurve", help="study CSV of ../flowcurve: its regime-(a) points at --phi")
     args = p.parse_args()
     rows = list(csv.DictReader(open(args.csv)))
+    if rows and "seed" in rows[0]:
+        rows = sweep.combine(rows)
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4.2))
+    flow = flowcurve_points(args.flowcurve, args.phi) if args.flowcurve else []
+    for r in flow:
+        r["control"] = "flowcurve"
+    flow_label = ("imposed rate, flow-curve study (N %s, %s packings)" % (flow[0]["N"], flow[0]["seeds"])
+                  if flow else "")
     for control, style, label in (("stress", dict(fmt="o", color="C0"), "imposed stress"),
-                                  ("rate", dict(fmt="s", color="C3", mfc="none"), "imposed rate")):
-        sel = [r for r in rows if r["control"] == control]
+                                  ("rate", dict(fmt="s", color="C3", mfc="none"), "imposed rate"),
+                                  ("flowcurve", dict(fmt="D", color="C2", mfc="none"), flow_label)):
+        sel = [r for r in rows + flow if r["control"] == control]
         if not sel:
             continue
         x = [float(r["sigma_hat"]) for r in sel]

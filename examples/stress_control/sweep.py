@@ -8,10 +8,13 @@ of this folder (Snakefile; the sweeps in config/*.yaml):
               --configfile examples/stress_control/config/phi0.56.yaml -j 2
 
 Each run is averaged over the second half of its strain. Columns of the CSV: control,
-phi, imposed, sigma_hat, rate_hat (measured; sigma_hat = sigma_xy/P*, rate_hat =
+phi, imposed, seed, sigma_hat, rate_hat (measured; sigma_hat = sigma_xy/P*, rate_hat =
 gdot/gdot_0), their standard errors, eta_r and its error, f (frictional fraction of
 contacts), Z_frictional, strain (total). Errors: standard error of the mean of 5 blocks
-of the averaged window.
+of the averaged window. A sweep over several packings (config `seeds`) has one row per
+run; combine() gives the mean over packings with the standard error of their spread.
+Config keys beyond the points: kn (contact stiffness, default 1e4) and min_strain (> 0:
+every run shears this far in real strain, `strain` then caps its steps).
 
     sweep.py --config config/phi0.56.yaml      # lists the points
     sweep.py --analyse RUNDIR                  # the averages of one finished run
@@ -32,7 +35,7 @@ except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
-COLUMNS = ["control", "phi", "imposed", "sigma_hat", "sigma_hat_err", "rate_hat", "rate_hat_err",
+COLUMNS = ["control", "phi", "imposed", "seed", "sigma_hat", "sigma_hat_err", "rate_hat", "rate_hat_err",
            "eta_r", "eta_r_err", "f", "Z_frictional", "strain"]
 
 
@@ -46,15 +49,17 @@ def expected_eta_r(sigma_hat):
 def points_of(config):
     """The runs of a sweep config: stress points {value, etar0 (default: the rough
     guess), strain (default: the sweep's)} and rate points (a value or {value, strain})."""
-    N, phi, seed = int(config["N"]), float(config["phi"]), int(config["seed"])
+    N, phi = int(config["N"]), float(config["phi"])
+    seeds = [int(s) for s in config["seeds"]] if "seeds" in config else [int(config["seed"])]
     default_strain = float(config["strain"])
+    extra = {k: config[k] for k in ("kn", "min_strain") if k in config}
     pts = []
     for control in ("stress", "rate"):
-        for item in config.get(control) or []:
+        for item, seed in [(i, s) for i in config.get(control) or [] for s in seeds]:
             item = item if isinstance(item, dict) else dict(value=item)
             value = float(item["value"])
             strain = float(item.get("strain", default_strain))
-            var = dict(control=control, N=N, phi=phi, strain=strain, seed=seed)
+            var = dict(control=control, N=N, phi=phi, strain=strain, seed=seed, **extra)
             if control == "stress":
                 etar0 = item.get("etar0")
                 guess = float(etar0) if etar0 is not None else expected_eta_r(value)
@@ -63,7 +68,8 @@ def points_of(config):
                 var.update(rate_hat=f"{value:g}")
             # steps of the run: strain at rate0 (0.05 unless the config says otherwise)
             steps = round(strain / (float(config.get("rate0", 0.05)) * 1e-4))
-            pts.append(dict(name=f"{control}_{value:g}", control=control, value=value, phi=phi,
+            name = f"{control}_{value:g}" + (f"_seed{seed}" if len(seeds) > 1 else "")
+            pts.append(dict(name=name, control=control, value=value, phi=phi, seed=seed,
                             N=N, steps=steps, var=var))
     return pts
 
@@ -105,8 +111,29 @@ def analyse(rundir, control):
                 strain=strain[-1])
 
 
+def combine(rows):
+    """One row per (control, imposed): the mean over the packings (seeds) and the standard
+    error of their spread (the block error of the one run when there is a single seed)."""
+    groups = {}
+    for r in rows:
+        groups.setdefault((r["control"], float(r["imposed"])), []).append(r)
+    out = []
+    for (control, imposed), items in sorted(groups.items(), key=lambda t: (t[0][0] != "stress", t[0][1])):
+        row = dict(control=control, phi=items[0]["phi"], imposed=imposed, seeds=len(items))
+        for key in ("sigma_hat", "rate_hat", "eta_r"):
+            values = np.array([float(r[key]) for r in items])
+            row[key] = values.mean()
+            row[key + "_err"] = (values.std(ddof=1) / math.sqrt(len(values)) if len(values) > 1
+                                 else float(items[0][key + "_err"]))
+        for key in ("f", "Z_frictional", "strain"):
+            row[key] = float(np.mean([float(r[key]) for r in items]))
+        row["min_strain"] = min(float(r["strain"]) for r in items)
+        out.append(row)
+    return out
+
+
 def write_csv(rows, path):
-    rows = sorted(rows, key=lambda r: (r["control"] != "stress", float(r["imposed"])))
+    rows = sorted(rows, key=lambda r: (r["control"] != "stress", float(r["imposed"]), int(r["seed"])))
     with open(path, "w", newline="") as out:
         writer = csv.DictWriter(out, fieldnames=COLUMNS)
         writer.writeheader()

@@ -95,34 +95,75 @@ double datum_distance(const Observation& o, const State& s) {
   return r * r + rp * rp;
 }
 
+// The data grouped by material: one model (and its pressure grid) per group.
+std::vector<std::vector<std::size_t>> material_groups(const std::vector<Observation>& data) {
+  std::vector<std::vector<std::size_t>> groups;
+  std::vector<std::pair<double, double>> keys;
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const std::pair<double, double> key{data[i].eta_f, data[i].k_n};
+    std::size_t g = 0;
+    while (g < keys.size() && keys[g] != key) ++g;
+    if (g == keys.size()) {
+      keys.push_back(key);
+      groups.emplace_back();
+    }
+    groups[g].push_back(i);
+  }
+  return groups;
+}
+
 int residuals(const gsl_vector* x, void* problem_ptr, gsl_vector* f) {
   const auto& problem = *static_cast<const FitProblem*>(problem_ptr);
   gsl_vector_set_all(f, unreachable_residual);
-  std::unique_ptr<ConstitutiveModel> model;
+  std::vector<FittedDatum> fitted;
   try {
-    model = std::make_unique<ConstitutiveModel>(problem.free.parameters(x));
+    fitted = model_at_data(problem.free.parameters(x), problem.data);
   } catch (const std::invalid_argument&) {
     return GSL_SUCCESS;
   }
-  const FlowCurve curve(*model);
   std::size_t row = 0;
-  for (const Observation& o : problem.data) {
-    const std::size_t sigma_row = row++;
-    const std::size_t pressure_row = o.has_pressure ? row++ : sigma_row;
-    double best = std::numeric_limits<double>::infinity();
-    for (double pressure : curve.pressures_at_rate(o.phi, o.gdot)) {
-      const State s = model->state(o.phi, o.gdot, pressure);
-      const double distance = datum_distance(o, s);
-      if (distance >= best) continue;
-      best = distance;
-      gsl_vector_set(f, sigma_row, (std::log(s.sigma_xy) - o.ln_sigma) / o.sd_ln_sigma);
-      if (o.has_pressure) gsl_vector_set(f, pressure_row, (std::log(s.P) - o.ln_P) / o.sd_ln_P);
-    }
+  for (std::size_t i = 0; i < fitted.size(); ++i) {
+    const FittedDatum& m = fitted[i];
+    if (m.reached) gsl_vector_set(f, row, m.residual_sigma);
+    ++row;
+    if (!problem.data[i].has_pressure) continue;
+    if (m.reached) gsl_vector_set(f, row, m.residual_P);
+    ++row;
   }
   return GSL_SUCCESS;
 }
 
 }  // namespace
+
+std::vector<FittedDatum> model_at_data(const ModelParameters& p,
+                                       const std::vector<Observation>& data) {
+  std::vector<FittedDatum> out(data.size());
+  for (const auto& group : material_groups(data)) {
+    ModelParameters q = p;
+    const Observation& first = data[group.front()];
+    if (first.eta_f > 0.0) q.eta_f = first.eta_f;
+    if (first.k_n > 0.0) q.k_n = first.k_n;
+    const ConstitutiveModel model(q);
+    const FlowCurve curve(model);
+    for (std::size_t i : group) {
+      const Observation& o = data[i];
+      double best = std::numeric_limits<double>::infinity();
+      for (double pressure : curve.pressures_at_rate(o.phi, o.gdot)) {
+        const State s = model.state(o.phi, o.gdot, pressure);
+        const double distance = datum_distance(o, s);
+        if (distance >= best) continue;
+        best = distance;
+        FittedDatum& m = out[i];
+        m.reached = true;
+        m.sigma_xy = s.sigma_xy;
+        m.P = s.P;
+        m.residual_sigma = (std::log(s.sigma_xy) - o.ln_sigma) / o.sd_ln_sigma;
+        m.residual_P = o.has_pressure ? (std::log(s.P) - o.ln_P) / o.sd_ln_P : 0.0;
+      }
+    }
+  }
+  return out;
+}
 
 std::vector<Observation> read_observations(const std::string& path, const ModelParameters& p) {
   const CsvTable t = read_numeric_csv(path);
@@ -135,6 +176,8 @@ std::vector<Observation> read_observations(const std::string& path, const ModelP
   const int c_pressure = t.column("P");
   const int c_stderr = t.column("stderr");
   const int c_pressure_stderr = t.column("P_stderr");
+  const int c_eta_f = t.column("eta_f");
+  const int c_k_n = t.column("k_n");
 
   std::vector<Observation> data;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
@@ -142,9 +185,15 @@ std::vector<Observation> read_observations(const std::string& path, const ModelP
     const std::string where = path + ": data row " + std::to_string(i + 1) + ": ";
     Observation o;
     o.phi = row[c_phi];
-    o.gdot = rate_is_scaled ? row[c_rate] * p.gdot_0() : row[c_rate];
+    if (c_eta_f >= 0) o.eta_f = row[c_eta_f];
+    if (c_k_n >= 0) o.k_n = row[c_k_n];
+    if (!(o.eta_f >= 0.0) || !(o.k_n >= 0.0))
+      throw std::runtime_error(where + "eta_f and k_n must be positive (0: the parameter file's)");
+    ModelParameters material = p;
+    if (o.eta_f > 0.0) material.eta_f = o.eta_f;
+    o.gdot = rate_is_scaled ? row[c_rate] * material.gdot_0() : row[c_rate];
     const double value = row[c_stress];
-    const double sigma = stress_is_viscosity ? value * p.eta_f * o.gdot : value;
+    const double sigma = stress_is_viscosity ? value * material.eta_f * o.gdot : value;
     if (!(o.phi > 0.0 && o.phi < 1.0)) throw std::runtime_error(where + "phi must be in (0, 1)");
     if (!(o.gdot > 0.0) || !(sigma > 0.0))
       throw std::runtime_error(where + "rate and stress must be positive");
@@ -217,6 +266,15 @@ FitResult fit_flow_curves(const ModelParameters& initial, const std::vector<std:
   result.iterations = gsl_multifit_nlinear_niter(w.get());
   result.status = gsl_strerror(status);
   result.fitted = free.parameters(x);
+  result.correlation.assign(p, std::vector<double>(p, 0.0));
+  for (std::size_t i = 0; i < p; ++i)
+    for (std::size_t j = 0; j < p; ++j) {
+      const double cii = gsl_matrix_get(covariance.get(), i, i);
+      const double cjj = gsl_matrix_get(covariance.get(), j, j);
+      // a parameter the data do not constrain has a zero row: its correlations are 0
+      if (cii > 0.0 && cjj > 0.0)
+        result.correlation[i][j] = gsl_matrix_get(covariance.get(), i, j) / std::sqrt(cii * cjj);
+    }
   for (std::size_t i = 0; i < p; ++i) {
     const double unknown = gsl_vector_get(x, i);
     const double sd_unknown =

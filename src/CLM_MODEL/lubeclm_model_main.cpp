@@ -42,6 +42,7 @@ commands:
              --free LIST              keys to fit (default alpha_hard_c,alpha_hard_f,phi_m,
                                       phi_0,P_star)
              --params-out FILE        write the fitted parameter file
+             --residuals FILE         write model against data, one row per datum
   params   print the parameter file of the current settings
 
 common options:
@@ -244,7 +245,7 @@ int run_regime(int argc, char** argv) {
 }
 
 int run_fit(int argc, char** argv) {
-  Options options(argc, argv, {"--data", "--free", "--params-out"});
+  Options options(argc, argv, {"--data", "--free", "--params-out", "--residuals"});
   const ModelParameters p = options.parameters();
   if (!options.has("--data")) throw UsageError("fit needs --data");
   const auto data = read_observations(options.last("--data"), p);
@@ -252,10 +253,36 @@ int run_fit(int argc, char** argv) {
       split_list(options.last("--free", "alpha_hard_c,alpha_hard_f,phi_m,phi_0,P_star"));
   const FitResult result = fit_flow_curves(p, free_keys, data);
 
-  CsvWriter csv(options.output(), {"parameter", "initial", "fitted", "std_error"});
-  for (const auto& fp : result.parameters)
-    csv.row({fp.key, CsvWriter::cell(fp.initial), CsvWriter::cell(fp.value),
-             CsvWriter::cell(fp.std_error)});
+  // one row per parameter: its value, error and its correlation with every fitted parameter
+  std::vector<std::string> header{"parameter", "initial", "fitted", "std_error"};
+  for (const auto& fp : result.parameters) header.push_back("corr_" + fp.key);
+  CsvWriter csv(options.output(), header);
+  for (std::size_t i = 0; i < result.parameters.size(); ++i) {
+    const auto& fp = result.parameters[i];
+    std::vector<std::string> row{fp.key, CsvWriter::cell(fp.initial), CsvWriter::cell(fp.value),
+                                 CsvWriter::cell(fp.std_error)};
+    for (double c : result.correlation[i]) row.push_back(CsvWriter::cell(c));
+    csv.row(row);
+  }
+  if (options.has("--residuals")) {
+    std::ofstream file(options.last("--residuals"));
+    if (!file) throw std::runtime_error("cannot write '" + options.last("--residuals") + "'");
+    CsvWriter table(file, {"phi", "gdot", "eta_f", "k_n", "sigma_xy", "sigma_xy_model",
+                           "residual_sigma", "P", "P_model", "residual_P"});
+    const auto fitted = model_at_data(result.fitted, data);
+    for (std::size_t i = 0; i < data.size(); ++i) {
+      const Observation& o = data[i];
+      const FittedDatum& m = fitted[i];
+      const auto cell = [&](double v) { return m.reached ? CsvWriter::cell(v) : std::string("nan"); };
+      table.row({CsvWriter::cell(o.phi), CsvWriter::cell(o.gdot),
+                 CsvWriter::cell(o.eta_f > 0.0 ? o.eta_f : result.fitted.eta_f),
+                 CsvWriter::cell(o.k_n > 0.0 ? o.k_n : result.fitted.k_n),
+                 CsvWriter::cell(std::exp(o.ln_sigma)), cell(m.sigma_xy), cell(m.residual_sigma),
+                 o.has_pressure ? CsvWriter::cell(std::exp(o.ln_P)) : std::string("nan"),
+                 o.has_pressure ? cell(m.P) : std::string("nan"),
+                 o.has_pressure ? cell(m.residual_P) : std::string("nan")});
+    }
+  }
   std::cerr << "lubeclm-model fit: " << data.size() << " data, chi2 = " << result.chi2
             << ", dof = " << result.dof << ", reduced chi2 = " << result.reduced_chi2
             << ", iterations = " << result.iterations << ", status: " << result.status << "\n";

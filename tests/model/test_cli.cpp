@@ -5,9 +5,12 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -69,12 +72,29 @@ TEST(Cli, FitReadsFlowOutputAndReportsParameters) {
   const ToolRun flow = run_tool("flow " + example + "--phi 0.5,0.55 --control rate --range " +
                             "0.001:1:12 --output '" + data + "'");
   ASSERT_EQ(flow.status, 0) << flow.output;
+  const std::string table = ::testing::TempDir() + "lubeclm_cli_residuals.csv";
   const ToolRun fit = run_tool("fit " + example + "--set phi_m=0.575 --data '" + data +
-                           "' --free phi_m,P_star");
+                               "' --free phi_m,P_star --residuals '" + table + "'");
   ASSERT_EQ(fit.status, 0) << fit.output;
-  EXPECT_EQ(fit.first_line(), "parameter,initial,fitted,std_error");
+  EXPECT_EQ(fit.first_line(), "parameter,initial,fitted,std_error,corr_phi_m,corr_P_star");
   EXPECT_NE(fit.output.find("\nphi_m,0.575,0.58"), std::string::npos) << fit.output;
   EXPECT_NE(fit.output.find("\nP_star,1,"), std::string::npos) << fit.output;
+  // the model's own curve fitted back: one residual row per datum, each near zero
+  std::ifstream in(table);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "phi,gdot,eta_f,k_n,sigma_xy,sigma_xy_model,residual_sigma,P,P_model,residual_P");
+  int rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    ASSERT_EQ(cells.size(), 10u) << line;
+    EXPECT_LT(std::fabs(std::stod(cells[6])), 1e-3) << line;
+  }
+  EXPECT_GE(rows, 20);
+  std::remove(table.c_str());
   std::remove(data.c_str());
 }
 

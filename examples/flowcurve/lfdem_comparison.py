@@ -1,0 +1,100 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
+# lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
+"""Our side of the matched comparison with LF_DEM (README.md, "Against LF_DEM"): phi = 0.55,
+N = 1000, one packing, frictionless (F_CL = 1e10: no contact reaches it), strain 1, eta_r
+averaged over strain 0.5-1 (as LF_DEM's runs are). Separates what LF_DEM, overdamped, does
+not have - particle inertia (St) - from what both have but set differently - the contact
+stiffness relative to the viscous force, k_hat = kn / (eta_f gdot d) - and the lubrication
+range h_max:
+
+  stiffness  St 0.05, k_hat 2e5, 2e6, 2e7 (kn 1e4, 1e5, 1e6), h_max 0.05
+  inertia    k_hat 2e6, St 0.05, 0.02, 0.01 (kn 1e5, 4e4, 2e4), h_max 0.05
+  range      h_max 0.5 at (St 0.05, k_hat 2e6) and (St 0.01, k_hat 2e6)
+
+Each run is in.flowcurve in runs_lfdem/NAME (a finished run is not rerun); the table
+(markdown) goes to standard output, the numbers to lfdem_comparison.csv.
+
+    lfdem_comparison.py [--lmp ../../build/lmp] [--only NAME,...] [--nice 5]
+"""
+import argparse
+import csv
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, HERE)
+import summarize  # noqa: E402
+
+PHI, N, SEED, STRAIN, WINDOW = 0.55, 1000, 1, 1.0, 0.5
+
+
+def runs():
+    """(name, St, kn, h_max, dt): dt 1e-4 as the study's, smaller where kn is stiffer
+    (a contact then lasts sqrt(m/kn), 0.7e-3 at kn 1e6)."""
+    out = []
+    for kn, dt in ((1e4, 1e-4), (1e5, 1e-4), (1e6, 3e-5)):
+        out.append(("St0.05_k%.0e_h0.05" % (kn / 0.05), 0.05, kn, 0.05, dt))
+    for st in (0.02, 0.01):
+        out.append(("St%g_k2e+06_h0.05" % st, st, 2e6 * st, 0.05, 1e-4))
+    for st in (0.05, 0.01):
+        out.append(("St%g_k2e+06_h0.5" % st, st, 2e6 * st, 0.5, 1e-4))
+    return out
+
+
+def run_one(lmp, name, st, kn, hmax, dt, nice):
+    rundir = os.path.join(HERE, "runs_lfdem", name)
+    log = os.path.join(rundir, "log.lammps")
+    if os.path.exists(log) and "Total wall time" in open(log).read():
+        return rundir
+    os.makedirs(rundir, exist_ok=True)
+    nout = max(10, 10 * round(0.01 / (st * dt) / 10))
+    args = ["nice", "-n", str(nice), lmp, "-in", os.path.join(HERE, "in.flowcurve"),
+            "-log", "log.lammps", "-screen", "none",
+            "-var", "exdir", os.path.join(REPO, "examples"),
+            "-var", "plugin", os.path.join(os.path.dirname(lmp), "lubricateclmplugin.so"),
+            "-var", "params", os.path.join(REPO, "potentials", "ness_sun_2016.clm"),
+            "-var", "gdot", repr(st), "-var", "fcl", "1e10", "-var", "kn", repr(kn),
+            "-var", "phi", repr(PHI), "-var", "N", str(N), "-var", "seed", str(SEED),
+            "-var", "strain", repr(STRAIN), "-var", "dt", repr(dt), "-var", "nout", str(nout),
+            "-var", "hmax", repr(hmax), "-var", "vcorr", "0"]
+    print(f"running {name} ...", file=sys.stderr, flush=True)
+    subprocess.run(args, cwd=rundir, check=True)
+    return rundir
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--lmp", default=os.path.join(REPO, "build", "lmp"))
+    ap.add_argument("--only", help="comma-separated run names")
+    ap.add_argument("--nice", type=int, default=5)
+    args = ap.parse_args()
+    only = set(args.only.split(",")) if args.only else None
+    rows = []
+    for name, st, kn, hmax, dt in runs():
+        if only and name not in only:
+            continue
+        rundir = run_one(args.lmp, name, st, kn, hmax, dt, args.nice)
+        s = summarize.summarize(rundir, "point", WINDOW, blocks=5)
+        rows.append(dict(name=name, St=st, kn=kn, k_hat=kn / st, hmax=hmax, dt=dt,
+                         eta_r=s["eta_r"][0], eta_r_se=s["eta_r"][1],
+                         eta_fluid=s["eta_fluid"][0], eta_contact=s["eta_contact"][0],
+                         Z=s["Z_fl"][0], max_overlap=s["max_overlap"][0]))
+    with open(os.path.join(HERE, "lfdem_comparison.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("%.6g" % v if isinstance(v, float) else v) for k, v in r.items()})
+    print("| St | k_hat = kn/(eta_f gdot d) | h_max | eta_r | fluid | contact | Z | largest overlap / d_ij |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for r in rows:
+        print("| %g | %.0e | %g | %.1f ± %.1f | %.1f | %.1f | %.2f | %.4f |" % (
+            r["St"], r["k_hat"], r["hmax"], r["eta_r"], r["eta_r_se"], r["eta_fluid"],
+            r["eta_contact"], r["Z"], r["max_overlap"]))
+
+
+if __name__ == "__main__":
+    main()
