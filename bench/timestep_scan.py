@@ -1,19 +1,23 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-2.0-only
-"""Largest stable timestep of examples/shear/in.shear_phi0.55 (its parameters).
+"""Largest stable timestep of examples/shear/in.shear_phi0.55 (its parameters: phi 0.55,
+N 1000, kn 1e5, St 0.05), in either limit (--rate 0.01 frictionless, 1 frictional).
 
-Runs the example at each dt for the same strain and reports, per dt: whether the run
-stayed finite, the largest overlap / d_ij over the run (compute contacts/clm, entry 5),
-the largest potential energy per atom, and the mean eta_r against the smallest dt.
-A dt is called stable when the run is finite, the largest overlap stays within 1.5x
-and the mean eta_r within 10 % of the smallest dt's.
+Runs the example at each dt for the same strain (default 1; averages over its second half)
+and reports per dt: the mean eta_r and its fluid and contact parts (block errors), the
+sample-to-sample spread of the fluid part (each sample a 100-step mean), Z, f and the
+largest overlap. The fluid part is what an unstable step shows first: the squeeze
+resistance at h_min integrated explicitly makes the lubrication forces of touching pairs
+oscillate, and their stress with them, long before anything blows up. A dt is called
+stable when the run is finite, the spread of the fluid part is within 2x that of the
+smallest dt and its mean within 3 combined errors (or 5 %) of the smallest dt's.
 
-    bench/timestep_scan.py [--dts 5e-5 1e-4 2e-4 3e-4 5e-4] [--rate 1] [--strain 0.2] [--N 1000]
+    bench/timestep_scan.py [--dts 1e-5 3e-5 5e-5 1e-4] [--rate 0.01] [--strain 1] [--N 1000]
+                           [--integrate "nve/sphere/clm"]   # a fix style for the integration
 """
 import argparse
 import math
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -21,53 +25,76 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(TOP, "examples", "flowcurve"))
+import summarize  # noqa: E402
+
+GDOT = 0.05    # the example's shear rate
 
 
 def run(args, dt, work):
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    cmd = ["mpirun", "-np", str(args.ranks), args.lmp, "-in", "in.shear_phi0.55", "-log", "none",
-           "-var", "plugin", args.plugin, "-var", "N", str(args.N), "-var", "rate", str(args.rate),
-           "-var", "strain", str(args.strain), "-var", "dt", str(dt)]
-    out = subprocess.run(cmd, cwd=work, env=env, capture_output=True, text=True).stdout
-    rows = []
-    for line in out.splitlines():
-        parts = line.split()
-        if len(parts) == 11 and re.match(r"^\d+$", parts[0]):
-            rows.append([float(v) for v in parts])
-    finite = bool(rows) and all(math.isfinite(v) for r in rows for v in r) and "ERROR" not in out
-    return finite, rows
+    nout = max(10, round(0.01 / (GDOT * dt)))    # a sample every strain 0.01
+    cmd = ([] if args.ranks == 1 else ["mpirun", "-np", str(args.ranks)]) + [
+        args.lmp, "-in", "in.shear_phi0.55", "-log", "log.lammps", "-screen", "none",
+        "-var", "plugin", args.plugin, "-var", "N", str(args.N), "-var", "rate", str(args.rate),
+        "-var", "strain", str(args.strain), "-var", "dt", repr(dt), "-var", "vcorr", "0",
+        "-var", "nout", str(nout)]
+    if args.integrate:
+        cmd += ["-var", "integrate", args.integrate]
+    subprocess.run(cmd, cwd=work, env=env, capture_output=True, text=True)
+    log = open(os.path.join(work, "log.lammps"), errors="replace").read()
+    if "Total wall time" not in log or "ERROR" in log:
+        return None
+    series = summarize.read_series(os.path.join(work, "shear_phi0.55.dat"))
+    if not all(math.isfinite(v) for v in series.ravel()):
+        return None
+    window = series[series[:, 1] >= 0.5 * args.strain]
+    col = {name: 2 + k for k, name in enumerate(summarize.SERIES)}
+    out = {}
+    for name in ("eta_r", "eta_fluid", "eta_contact", "Z_fl", "Z_fr", "f"):
+        out[name] = summarize.block_average(window[:, col[name]], 5)
+    out["fluid_spread"] = float(window[:, col["eta_fluid"]].std())
+    out["max_overlap"] = float(series[:, col["max_overlap"]].max())
+    return out
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--dts", type=float, nargs="+", default=[5e-5, 1e-4, 2e-4, 3e-4, 5e-4])
-    p.add_argument("--rate", type=float, default=1.0)
-    p.add_argument("--strain", type=float, default=0.2)
+    p.add_argument("--dts", type=float, nargs="+", default=[1e-5, 3e-5, 5e-5, 1e-4])
+    p.add_argument("--rate", type=float, default=0.01)
+    p.add_argument("--strain", type=float, default=1.0)
     p.add_argument("--N", type=int, default=1000)
-    p.add_argument("--ranks", type=int, default=2)
+    p.add_argument("--ranks", type=int, default=1)
+    p.add_argument("--integrate", help="integration fix style (the example's -var integrate)")
     p.add_argument("--lmp", default=os.path.join(TOP, "build", "lmp"))
     p.add_argument("--plugin", default=os.path.join(TOP, "build", "lubricateclmplugin.so"))
     args = p.parse_args()
     args.lmp, args.plugin = os.path.abspath(args.lmp), os.path.abspath(args.plugin)
-    work = tempfile.mkdtemp(prefix="dtscan")
-    for f in ("in.shear_phi0.55", "in.packing"):
-        shutil.copy(os.path.join(TOP, "examples", "shear", f), work)
-    print("| dt | finite | max overlap/d_ij | mean eta_r (2nd half) | stable |")
-    print("|---|---|---|---|---|")
+    print(f"rate {args.rate:g}, N {args.N}, strain {args.strain:g} (averages over its second half), "
+          f"integration {args.integrate or 'nve/sphere'}")
+    print("| dt | eta_r | fluid | fluid spread | contact | Z | f | largest overlap / d_ij | stable |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     ref = None
     for dt in sorted(args.dts):
-        finite, rows = run(args, dt, work)
-        if not finite:
-            print(f"| {dt:g} | no | - | - | no |")
+        work = tempfile.mkdtemp(prefix="dtscan")
+        for f in ("in.shear_phi0.55", "in.packing", "in.measure"):
+            shutil.copy(os.path.join(TOP, "examples", "shear", f), work)
+        r = run(args, dt, work)
+        shutil.rmtree(work)
+        if r is None:
+            print(f"| {dt:g} | not finite | | | | | | | no |", flush=True)
             continue
-        maxov = max(r[10] for r in rows)
-        half = rows[len(rows) // 2:]
-        eta = sum(r[4] for r in half) / len(half)
+        (fl, fl_se) = r["eta_fluid"]
         if ref is None:
-            ref = (maxov, eta)
-        stable = maxov <= 1.5 * ref[0] and abs(eta - ref[1]) <= 0.1 * abs(ref[1])
-        print(f"| {dt:g} | yes | {maxov:.4g} | {eta:.4g} | {'yes' if stable else 'no'} |", flush=True)
-    shutil.rmtree(work)
+            ref = r
+        rf, rf_se = ref["eta_fluid"]
+        stable = (r["fluid_spread"] <= 2.0 * ref["fluid_spread"] and
+                  abs(fl - rf) <= max(3.0 * math.hypot(fl_se, rf_se), 0.05 * abs(rf)))
+        z = r["Z_fl"][0] + r["Z_fr"][0]
+        print(f"| {dt:g} | {r['eta_r'][0]:.4g} ± {r['eta_r'][1]:.2g} | {fl:.4g} ± {fl_se:.2g} | "
+              f"{r['fluid_spread']:.3g} | {r['eta_contact'][0]:.4g} ± {r['eta_contact'][1]:.2g} | "
+              f"{z:.3f} | {r['f'][0]:.3f} | {r['max_overlap']:.4f} | {'yes' if stable else 'no'} |",
+              flush=True)
 
 
 if __name__ == "__main__":

@@ -11,6 +11,7 @@ range h_max:
   stiffness  St 0.05, k_hat 2e5, 2e6, 2e7 (kn 1e4, 1e5, 1e6), h_max 0.05
   inertia    k_hat 2e6, St 0.05, 0.02, 0.01 (kn 1e5, 4e4, 2e4), h_max 0.05
   range      h_max 0.5 at (St 0.05, k_hat 2e6) and (St 0.01, k_hat 2e6)
+  integrator fix nve/sphere/clm at dt 1e-4 against nve/sphere at dt 3e-5 (St 0.05, k_hat 2e6)
 
 Each run is in.flowcurve in runs_lfdem/NAME (a finished run is not rerun); the table
 (markdown) goes to standard output, the numbers to lfdem_comparison.csv.
@@ -32,19 +33,22 @@ PHI, N, SEED, STRAIN, WINDOW = 0.55, 1000, 1, 1.0, 0.5
 
 
 def runs():
-    """(name, St, kn, h_max, dt): dt 1e-4 as the study's, smaller where kn is stiffer
-    (a contact then lasts sqrt(m/kn), 0.7e-3 at kn 1e6)."""
+    """(name, St, kn, h_max, dt, integrate): fix nve/sphere/clm (the squeeze resistance
+    implicit) at dt 1e-4, within the contact limit 0.2 sqrt(m/kn) (5e-5 for kn 1e6); one
+    explicit run (nve/sphere) at dt 3e-5, below its stable step, as the check."""
+    imp = "nve/sphere/clm"
     out = []
-    for kn, dt in ((1e4, 1e-4), (1e5, 1e-4), (1e6, 3e-5)):
-        out.append(("St0.05_k%.0e_h0.05" % (kn / 0.05), 0.05, kn, 0.05, dt))
+    for kn, dt in ((1e4, 1e-4), (1e5, 1e-4), (1e6, 5e-5)):
+        out.append(("St0.05_k%.0e_h0.05" % (kn / 0.05), 0.05, kn, 0.05, dt, imp))
     for st in (0.02, 0.01):
-        out.append(("St%g_k2e+06_h0.05" % st, st, 2e6 * st, 0.05, 1e-4))
+        out.append(("St%g_k2e+06_h0.05" % st, st, 2e6 * st, 0.05, 1e-4, imp))
     for st in (0.05, 0.01):
-        out.append(("St%g_k2e+06_h0.5" % st, st, 2e6 * st, 0.5, 1e-4))
+        out.append(("St%g_k2e+06_h0.5" % st, st, 2e6 * st, 0.5, 1e-4, imp))
+    out.append(("St0.05_k2e+06_h0.05_explicit_dt3e-05", 0.05, 1e5, 0.05, 3e-5, "nve/sphere"))
     return out
 
 
-def run_one(lmp, name, st, kn, hmax, dt, nice):
+def run_one(lmp, name, st, kn, hmax, dt, integrate, nice):
     rundir = os.path.join(HERE, "runs_lfdem", name)
     log = os.path.join(rundir, "log.lammps")
     if os.path.exists(log) and "Total wall time" in open(log).read():
@@ -59,7 +63,7 @@ def run_one(lmp, name, st, kn, hmax, dt, nice):
             "-var", "gdot", repr(st), "-var", "fcl", "1e10", "-var", "kn", repr(kn),
             "-var", "phi", repr(PHI), "-var", "N", str(N), "-var", "seed", str(SEED),
             "-var", "strain", repr(STRAIN), "-var", "dt", repr(dt), "-var", "nout", str(nout),
-            "-var", "hmax", repr(hmax), "-var", "vcorr", "0"]
+            "-var", "hmax", repr(hmax), "-var", "vcorr", "0", "-var", "integrate", integrate]
     print(f"running {name} ...", file=sys.stderr, flush=True)
     subprocess.run(args, cwd=rundir, check=True)
     return rundir
@@ -74,26 +78,27 @@ def main():
     args = ap.parse_args()
     only = set(args.only.split(",")) if args.only else None
     rows = []
-    for name, st, kn, hmax, dt in runs():
+    for name, st, kn, hmax, dt, integrate in runs():
         if only and name not in only:
             continue
-        rundir = run_one(args.lmp, name, st, kn, hmax, dt, args.nice)
+        rundir = run_one(args.lmp, name, st, kn, hmax, dt, integrate, args.nice)
         s = summarize.summarize(rundir, "point", WINDOW, blocks=5)
-        rows.append(dict(name=name, St=st, kn=kn, k_hat=kn / st, hmax=hmax, dt=dt,
+        rows.append(dict(name=name, St=st, kn=kn, k_hat=kn / st, hmax=hmax, dt=dt, integrate=integrate,
                          eta_r=s["eta_r"][0], eta_r_se=s["eta_r"][1],
-                         eta_fluid=s["eta_fluid"][0], eta_contact=s["eta_contact"][0],
+                         eta_fluid=s["eta_fluid"][0], eta_fluid_se=s["eta_fluid"][1],
+                         eta_contact=s["eta_contact"][0],
                          Z=s["Z_fl"][0], max_overlap=s["max_overlap"][0]))
     with open(os.path.join(HERE, "lfdem_comparison.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         for r in rows:
             w.writerow({k: ("%.6g" % v if isinstance(v, float) else v) for k, v in r.items()})
-    print("| St | k_hat = kn/(eta_f gdot d) | h_max | eta_r | fluid | contact | Z | largest overlap / d_ij |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| St | k_hat = kn/(eta_f gdot d) | h_max | integration, dt | eta_r | fluid | contact | Z | largest overlap / d_ij |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for r in rows:
-        print("| %g | %.0e | %g | %.1f ± %.1f | %.1f | %.1f | %.2f | %.4f |" % (
-            r["St"], r["k_hat"], r["hmax"], r["eta_r"], r["eta_r_se"], r["eta_fluid"],
-            r["eta_contact"], r["Z"], r["max_overlap"]))
+        print("| %g | %.0e | %g | %s, %g | %.1f ± %.1f | %.1f ± %.1f | %.1f | %.2f | %.4f |" % (
+            r["St"], r["k_hat"], r["hmax"], r["integrate"], r["dt"], r["eta_r"], r["eta_r_se"], r["eta_fluid"],
+            r["eta_fluid_se"], r["eta_contact"], r["Z"], r["max_overlap"]))
 
 
 if __name__ == "__main__":

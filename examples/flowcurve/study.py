@@ -34,6 +34,7 @@ import summarize  # noqa: E402
 PARAMS = os.path.join(REPO, "potentials", "ness_sun_2016.clm")
 ETA_F = 1.0      # pair_style lubricate/clm 1.0 in the inputs; d = rho = 1
 GDOT_A = 0.05    # regime (a): St fixed, F_CL varied
+DT_C2D = 2e-5    # ../constraint2d/in.constraint2d: explicit (fix setforce), at the resolved step
 
 # the three regimes of the seed: the set of PARAMS and its timestep (the swept rates are
 # in the study's config: rates: {a: [...], b: [...], c: [...]})
@@ -59,7 +60,7 @@ def study_of(config):
                 only=list(config.get("only", ["a", "b", "c", "hmax", "constraint2d"])),
                 constraint2d=dict(t1=float(c2d.get("t1", 1.0)), t2=float(c2d.get("t2", 2.0)),
                                   strain=float(c2d.get("strain", 3.0)),
-                                  nout=int(c2d.get("nout", 1000))))
+                                  nout=int(c2d.get("nout", 5000))))
 
 
 def read_sets(path=PARAMS):
@@ -118,10 +119,10 @@ def points_of(study, sets=None):
         c2d = study["constraint2d"]
         for name, mu in (("constraint2d", 1.0), ("constraint2d_mu0", 0.0)):
             var = dict(N=study["N"], mu=mu, tag=name)
-            if (c2d["t1"], c2d["t2"], c2d["strain"], c2d["nout"]) != (1.0, 2.0, 3.0, 1000):
+            if (c2d["t1"], c2d["t2"], c2d["strain"], c2d["nout"]) != (1.0, 2.0, 3.0, 5000):
                 var.update(t1=c2d["t1"], t2=c2d["t2"], strain=c2d["strain"], nout=c2d["nout"])
             pts.append(dict(name=name, kind="constraint2d", N=study["N"], seed=1,
-                            steps=round(c2d["strain"] / (GDOT_A * 1e-4)),
+                            steps=round(c2d["strain"] / (GDOT_A * DT_C2D)),
                             input="constraint2d/in.constraint2d", var=var))
     if "a" in only:
         rates = study["rates"]["a"]

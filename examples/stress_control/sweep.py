@@ -13,8 +13,8 @@ gdot/gdot_0), their standard errors, eta_r and its error, f (frictional fraction
 contacts), Z_frictional, strain (total). Errors: standard error of the mean of 5 blocks
 of the averaged window. A sweep over several packings (config `seeds`) has one row per
 run; combine() gives the mean over packings with the standard error of their spread.
-Config keys beyond the points: kn (contact stiffness, default 1e4) and min_strain (> 0:
-every run shears this far in real strain, `strain` then caps its steps).
+Config keys beyond the points: kn (contact stiffness, default 1e4), dt (default 1e-4) and
+min_strain (> 0: every run shears this far in real strain, `strain` then caps its steps).
 
     sweep.py --config config/phi0.56.yaml      # lists the points
     sweep.py --analyse RUNDIR                  # the averages of one finished run
@@ -52,7 +52,8 @@ def points_of(config):
     N, phi = int(config["N"]), float(config["phi"])
     seeds = [int(s) for s in config["seeds"]] if "seeds" in config else [int(config["seed"])]
     default_strain = float(config["strain"])
-    extra = {k: config[k] for k in ("kn", "min_strain") if k in config}
+    extra = {k: config[k] for k in ("kn", "min_strain", "dt") if k in config}
+    dt = float(config.get("dt", 1e-4))
     pts = []
     for control in ("stress", "rate"):
         for item, seed in [(i, s) for i in config.get(control) or [] for s in seeds]:
@@ -67,7 +68,7 @@ def points_of(config):
             else:
                 var.update(rate_hat=f"{value:g}")
             # steps of the run: strain at rate0 (0.05 unless the config says otherwise)
-            steps = round(strain / (float(config.get("rate0", 0.05)) * 1e-4))
+            steps = round(strain / (float(config.get("rate0", 0.05)) * dt))
             name = f"{control}_{value:g}" + (f"_seed{seed}" if len(seeds) > 1 else "")
             pts.append(dict(name=name, control=control, value=value, phi=phi, seed=seed,
                             N=N, steps=steps, var=var))

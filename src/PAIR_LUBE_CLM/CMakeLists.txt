@@ -13,6 +13,7 @@ add_library(lubricateclmplugin MODULE
   compute_vcorr_clm.cpp
   fix_flipv_clm.cpp
   fix_deform_stress_clm.cpp
+  fix_nve_sphere_clm.cpp
 )
 target_link_libraries(lubricateclmplugin PRIVATE lammps lubeclm_kernels)
 set_target_properties(lubricateclmplugin PROPERTIES

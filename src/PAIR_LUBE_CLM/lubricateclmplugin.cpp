@@ -16,6 +16,7 @@
 #include "fix_deform_stress_clm.h"
 #include "fix_flipv_clm.h"
 #include "fix_nonaffine_clm.h"
+#include "fix_nve_sphere_clm.h"
 #include "pair_lubricate_clm.h"
 #ifdef LUBECLM_OMP_STYLE
 #include "pair_lubricate_clm_omp.h"
@@ -73,6 +74,9 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   add("fix", "nonaffine/clm", "Non-affine displacements and window-averaged velocity fluctuations");
   plugin.creator.v2 = (lammpsplugin_factory2 *) &style_creator<FixFlipVCLM, Fix>;
   add("fix", "flipv/clm", "Remap-v velocity shift for atoms re-imaged by box flips of fix deform");
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &style_creator<FixNVESphereCLM, Fix>;
+  add("fix", "nve/sphere/clm",
+      "Velocity Verlet for spheres with the lubrication squeeze resistance taken implicitly");
   plugin.creator.v2 = (lammpsplugin_factory2 *) &style_creator<FixDeformStressCLM, Fix>;
   add("fix", "deform/stress/clm",
       "Simple shear at imposed shear stress (xy tilt rate from a controller on sigma_xy)");

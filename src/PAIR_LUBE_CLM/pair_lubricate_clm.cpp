@@ -68,7 +68,8 @@ PairLubricateCLM::PairLubricateCLM(LAMMPS *lmp) :
     resistance_set(ResistanceSet::JeffreyOnishi), pump_form(PumpForm::KimKarrila),
     friction_rule(FrictionRule::CLM), kn(nullptr), kt(nullptr), mu(nullptr), fcl(nullptr),
     atom_ntypes(0), dt(0.0), nmax_part(0), maxrad(nullptr), fix_history(nullptr), history_newton(-1), neighprev(0), overlap_seen(false),
-    overlap_warned(false), stable_dt_contact(0.0), stable_dt_lube(0.0)
+    overlap_warned(false), stable_dt_contact(0.0), stable_dt_lube(0.0), squeeze_wanted(false),
+    squeeze_self(nullptr), nmax_squeeze(0)
 {
   if (lmp->citeme) {
     lmp->citeme->add(cite_ness_sun);
@@ -103,6 +104,7 @@ PairLubricateCLM::~PairLubricateCLM()
   if (copymode) return;
   delete[] svector;
   memory->destroy(vatom_part);
+  memory->destroy(squeeze_self);
 
   if (!fix_history)
     modify->delete_fix(history_id + "_DUMMY");
@@ -183,21 +185,69 @@ void PairLubricateCLM::pack_atoms(int from, int to)
 double PairLubricateCLM::memory_usage()
 {
   return Pair::memory_usage() + packed.capacity() * sizeof(PackedAtom) +
-      (vatom_part ? static_cast<double>(nmax_part) * 6 * NPARTS * sizeof(double) : 0.0);
+      (vatom_part ? static_cast<double>(nmax_part) * 6 * NPARTS * sizeof(double) : 0.0) +
+      static_cast<double>(nmax_squeeze) * 6 * sizeof(double);
 }
 
 void PairLubricateCLM::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   clear_virial_parts();
+  clear_self_squeeze();
   reserve_packed();
   pack_atoms(0, atom->nlocal + atom->nghost);
   SerialSink sink;
   sink.set_arrays(atom->f, atom->torque);
+  sink.squeeze = squeeze_wanted ? squeeze_self : nullptr;
   sink.pair = this;
   eval(0, list->inum, sink);
+  sum_self_squeeze();
   if (sink.deep_overlap) overlap_seen = true;
   warn_overlaps();
+}
+
+/* ----------------------------------------------------------------------
+   the self resistance of fix nve/sphere/clm: 6 values per atom, the ghost
+   parts summed into their owners like forces
+------------------------------------------------------------------------- */
+
+void PairLubricateCLM::request_self_squeeze()
+{
+  squeeze_wanted = true;
+  comm_reverse = 6;    // read by Comm::init(), which runs after the fixes' init()
+}
+
+void PairLubricateCLM::clear_self_squeeze()
+{
+  if (!squeeze_wanted) return;
+  if (atom->nmax > nmax_squeeze) {
+    memory->destroy(squeeze_self);
+    nmax_squeeze = atom->nmax;
+    memory->create(squeeze_self, nmax_squeeze, 6, "pair:squeeze_self");
+  }
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 6; k++) squeeze_self[i][k] = 0.0;
+}
+
+void PairLubricateCLM::sum_self_squeeze()
+{
+  if (squeeze_wanted && force->newton_pair) comm->reverse_comm(this);
+}
+
+int PairLubricateCLM::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < 6; k++) buf[m++] = squeeze_self[i][k];
+  return m;
+}
+
+void PairLubricateCLM::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < 6; k++) squeeze_self[list[i]][k] += buf[m++];
 }
 
 /* ----------------------------------------------------------------------
@@ -845,11 +895,12 @@ LubricationForces PairLubricateCLM::lubrication_of_pair(const Separation &sep, d
   const double drag = drag_factor(), spin = spin_factor();
   switch (resistance_set) {
     case ResistanceSet::Seed:
-      return lubrication<ResistanceSet::Seed>(sep, radi, radj, g, vij, wi, wj, drag, spin);
+      return lubrication<ResistanceSet::Seed>(sep, radi, radj, g, vij, wi, wj, drag, spin).forces;
     case ResistanceSet::StockPoly:
-      return lubrication<ResistanceSet::StockPoly>(sep, radi, radj, g, vij, wi, wj, drag, spin);
+      return lubrication<ResistanceSet::StockPoly>(sep, radi, radj, g, vij, wi, wj, drag, spin).forces;
     default:
-      return lubrication<ResistanceSet::JeffreyOnishi>(sep, radi, radj, g, vij, wi, wj, drag, spin);
+      return lubrication<ResistanceSet::JeffreyOnishi>(sep, radi, radj, g, vij, wi, wj, drag, spin)
+          .forces;
   }
 }
 

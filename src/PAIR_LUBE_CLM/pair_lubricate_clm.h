@@ -80,6 +80,15 @@ class PairLubricateCLM : public Pair {
   }
   double fluid_viscosity() const { return eta; }
 
+  // The squeeze part of each sphere's self resistance: the sum over its lubricated pairs of
+  // X_ij n n^T (force per velocity, as xx yy zz xy xz yz), for owned atoms and summed over
+  // ranks. It is what fix nve/sphere/clm integrates implicitly; computed only once a fix has
+  // asked for it (init), on every force evaluation from then on.
+  void request_self_squeeze();
+  double **self_squeeze() const { return squeeze_self; }
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+
  protected:
   static constexpr int HISTORY_SIZE = 3;    // tangential spring displacement
 
@@ -141,6 +150,12 @@ class PairLubricateCLM : public Pair {
   void reserve_packed();                 // room for all owned and ghost atoms
   void pack_atoms(int from, int to);
 
+  bool squeeze_wanted;                   // a fix reads self_squeeze()
+  double **squeeze_self;                 // nmax_squeeze x 6
+  int nmax_squeeze;
+  void clear_self_squeeze();             // sized and zeroed for owned and ghost atoms
+  void sum_self_squeeze();               // ghost parts to their owners (newton on)
+
   void allocate();
   void clear_virial_parts();
   template <class Sink> void eval(int iifrom, int iito, Sink &sink);
@@ -158,9 +173,14 @@ class PairLubricateCLM : public Pair {
   // 6 pi eta and 8 pi eta in force units (eta may change during a run: fix adapt)
   double drag_factor() const;
   double spin_factor() const;
-  // lubrication of one pair: forces and torques on i and on j
+  // lubrication of one pair: forces and torques on i and on j, and the squeeze
+  // coefficient of each sphere (force per normal relative velocity)
+  struct PairLubrication {
+    LubeCLM::LubricationForces forces;
+    double squeeze_i, squeeze_j;
+  };
   template <LubeCLM::ResistanceSet LAW>
-  LUBECLM_ALWAYS_INLINE LubeCLM::LubricationForces
+  LUBECLM_ALWAYS_INLINE PairLubrication
   lubrication(const LubeCLM::Separation &sep, double radi, double radj, const PairGeometry &g,
               const double vij[3], const double wi[3], const double wj[3], double drag,
               double spin) const;

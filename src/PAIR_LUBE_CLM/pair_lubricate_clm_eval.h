@@ -8,6 +8,7 @@
      sink.add(i, force, torque)
      sink.tally(i, j, nlocal, newton_pair, evdwl, fpair, del)      (ev_tally_xyz)
      sink.part(part, i, j, nlocal, newton_pair, f, del)            (virial split)
+     sink.add_squeeze(i, c, n)        c n n^T into the self resistance (when sink.squeeze)
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_LUBRICATE_CLM_EVAL_H
@@ -34,6 +35,7 @@ struct Triple {
 // a thread's copy), and what the loop noticed
 struct ForceTorqueSink {
   Triple *f, *torque;           // rows of the (contiguous) force and torque arrays
+  double **squeeze = nullptr;   // self resistance xx yy zz xy xz yz (null: not wanted)
   bool deep_overlap = false;    // a contact deeper than OVERLAP_WARN d_ij was seen
   void set_arrays(double **force, double **tq)
   {
@@ -48,6 +50,16 @@ struct ForceTorqueSink {
     torque[i].x += ti[0];
     torque[i].y += ti[1];
     torque[i].z += ti[2];
+  }
+  void add_squeeze(int i, double c, const double n[3])
+  {
+    double *s = squeeze[i];
+    s[0] += c * n[0] * n[0];
+    s[1] += c * n[1] * n[1];
+    s[2] += c * n[2] * n[2];
+    s[3] += c * n[0] * n[1];
+    s[4] += c * n[0] * n[2];
+    s[5] += c * n[1] * n[2];
   }
 };
 
@@ -81,7 +93,7 @@ inline double global_virial_weight(int i, int j, int nlocal, int newton_pair)
 ------------------------------------------------------------------------- */
 
 template <LubeCLM::ResistanceSet LAW>
-LUBECLM_ALWAYS_INLINE LubeCLM::LubricationForces
+LUBECLM_ALWAYS_INLINE PairLubricateCLM::PairLubrication
 PairLubricateCLM::lubrication(const LubeCLM::Separation &sep, double radi, double radj,
                               const PairGeometry &g, const double vij[3], const double wi[3],
                               const double wj[3], double drag, double spin) const
@@ -90,7 +102,8 @@ PairLubricateCLM::lubrication(const LubeCLM::Separation &sep, double radi, doubl
   const double heff = std::max(h, g.hmin);
   const LubeCLM::Resistance res = LubeCLM::resistance(g.coeffs, heff);
   const double n[3] = {sep.del[0] * sep.rinv, sep.del[1] * sep.rinv, sep.del[2] * sep.rinv};
-  return LubeCLM::pair_forces(LAW, g.coeffs, res, n, vij, wi, wj, drag, spin);
+  return {LubeCLM::pair_forces(LAW, g.coeffs, res, n, vij, wi, wj, drag, spin),
+          drag * res.squeeze_i, drag * res.squeeze_j};
 }
 
 /* ----------------------------------------------------------------------
@@ -242,7 +255,13 @@ void PairLubricateCLM::eval_pairs(int iifrom, int iito, Sink &sink)
 
       if (lubricated && r - radsum < g.hmax) {
         const double wj[3] = {omega[j].x, omega[j].y, omega[j].z};
-        const LubeCLM::LubricationForces l = lubrication<LAW>(sep, radi, radj, g, vij, wi, wj, drag, spin);
+        const PairLubrication lp = lubrication<LAW>(sep, radi, radj, g, vij, wi, wj, drag, spin);
+        const LubeCLM::LubricationForces &l = lp.forces;
+        if (sink.squeeze) {
+          const double n[3] = {del[0] * rinv, del[1] * rinv, del[2] * rinv};
+          sink.add_squeeze(i, lp.squeeze_i, n);
+          if (newton_pair || j < nlocal) sink.add_squeeze(j, lp.squeeze_j, n);
+        }
         for (int k = 0; k < 3; k++) {
           fi[k] += l.fi[k];
           fj[k] += l.fj[k];

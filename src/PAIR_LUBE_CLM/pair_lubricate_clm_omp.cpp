@@ -38,6 +38,19 @@ struct PairLubricateCLMOMP::ThreadSink : ForceTorqueSink {
     pair->ev_tally_xyz_thr(pair, i, j, nlocal, newton_pair, evdwl, 0.0, fp[0], fp[1], fp[2], del[0],
                            del[1], del[2], thr);
   }
+  // the self resistance is shared between threads, like the per-atom virial parts
+  void add_squeeze(int i, double c, const double n[3])
+  {
+    const double v[6] = {c * n[0] * n[0], c * n[1] * n[1], c * n[2] * n[2],
+                         c * n[0] * n[1], c * n[0] * n[2], c * n[1] * n[2]};
+    double *s = squeeze[i];
+    for (int k = 0; k < 6; k++) {
+#if defined(_OPENMP)
+#pragma omp atomic
+#endif
+      s[k] += v[k];
+    }
+  }
   void part(VirialPart p, int i, int j, int nlocal, int newton_pair, const double fp[3],
             const double del[3])
   {
@@ -79,6 +92,7 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   clear_virial_parts();
+  clear_self_squeeze();
   reserve_packed();
 
   const int nall = atom->nlocal + atom->nghost;
@@ -108,6 +122,7 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
 
     ThreadSink sink;
     sink.set_arrays(thr->get_f(), thr->get_torque());
+    sink.squeeze = squeeze_wanted ? squeeze_self : nullptr;
     sink.pair = this;
     sink.thr = thr;
     sink.parts = all_parts + tid * NPART_VALUES;
@@ -124,6 +139,7 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
         virial_part[p][k] += parts[t * NPART_VALUES + NVIRIAL * p + k];
     if (deep[t]) overlap_seen = true;
   }
+  sum_self_squeeze();
   warn_overlaps();
 }
 
