@@ -118,7 +118,7 @@ lubeclm_example_test(flowcurve.onset_st300 flowcurve ${LUBECLM_EXAMPLES}/flowcur
   NONE ${example_vars} -var set onset_st300 -var gdot 300 -var dt 3e-7 -var strain 0.036
   -var nout 40)
 lubeclm_example_test(constraint2d constraint2d ${LUBECLM_EXAMPLES}/constraint2d/in.constraint2d
-  NONE ${example_vars} -var t1 0.002 -var t2 0.004 -var strain 0.006 -var nout 40)
+  NONE ${example_vars} -var t1 0.002 -var t2 0.004 -var strain 0.006 -var nout 200)
 set(stress_input ${LUBECLM_EXAMPLES}/stress_control/in.stress_control)
 foreach(control stress rate)
   lubeclm_example_test(stress_control.${control} stress_control ${stress_input} NONE

@@ -459,8 +459,10 @@ TEST(TwoSphere, LubricationTimestepWarningInRealUnits)
     lmp.run(std::string(step) + "\nfix nve all nve/sphere\nrun 0 post no\nlog none");
     std::ifstream in(log);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    return text.find("lubrication at h_min is integrated unstably") != std::string::npos;
+    return text.find("touching pairs is integrated unstably") != std::string::npos;
   };
-  EXPECT_FALSE(warned_at(0.95 * smallest));
-  EXPECT_TRUE(warned_at(1.05 * smallest));
+  // the warning is at 0.3 of the single-pair time (the explicit step a dense suspension
+  // needs, bench/timestep_scan.py)
+  EXPECT_FALSE(warned_at(0.95 * 0.3 * smallest));
+  EXPECT_TRUE(warned_at(1.05 * 0.3 * smallest));
 }

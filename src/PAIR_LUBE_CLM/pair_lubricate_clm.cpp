@@ -594,6 +594,7 @@ void PairLubricateCLM::check_timestep()
   MPI_Allreduce(local.data(), minmass.data(), ntypes + 1, MPI_DOUBLE, MPI_MIN, world);
 
   const double dt_now = update->dt;
+  const bool implicit = !modify->get_fix_by_style("^nve/sphere/clm").empty();
   stable_dt_contact = stable_dt_lube = BIG;
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
@@ -610,12 +611,14 @@ void PairLubricateCLM::check_timestep()
       const PairGeometry g = geometry(maxrad[i], maxrad[j]);
       const double drag = drag_factor() * resistance(g.coeffs, g.hmin).squeeze_i;
       const double lube_dt = m / (force->ftm2v * drag);
-      if (dt_now > lube_dt && comm->me == 0)
+      // fix nve/sphere/clm takes the squeeze resistance implicitly: no limit then
+      if (dt_now > DENSE_LUBE_FRACTION * lube_dt && !implicit && comm->me == 0)
         error->warning(FLERR,
-                       "Pair style lubricate/clm: timestep {} is above m/(6 pi eta a_sq(h_min)) = "
-                       "{} for type pair {} {}: lubrication at h_min is integrated unstably "
-                       "(reduce dt, or raise hmin)",
-                       dt_now, lube_dt, i, j);
+                       "Pair style lubricate/clm: timestep {} is above {} m/(6 pi eta a_sq(h_min)) "
+                       "= {} for type pair {} {}: the squeeze resistance of touching pairs is "
+                       "integrated unstably (the fluid stress oscillates from step to step); use "
+                       "fix nve/sphere/clm, or a smaller timestep",
+                       dt_now, DENSE_LUBE_FRACTION, DENSE_LUBE_FRACTION * lube_dt, i, j);
       stable_dt_lube = MIN(stable_dt_lube, lube_dt);
     }
 }
