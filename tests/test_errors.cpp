@@ -198,11 +198,11 @@ const std::string touching_pair =
 TEST(PairWarnings, TimestepAboveLubricationLimit)
 {
   // m/(6 pi eta a_sq(h_min)) = 1.1e-4 for d = 1, density 1, eta_f = 1; explicit steps of a
-  // dense suspension need 0.3 of it (3.3e-5), fix nve/sphere/clm none
+  // dense suspension need about half of it (5.5e-5), fix nve/sphere/clm none
   const std::string base = touching_pair + "pair_style lubricate/clm 1.0\npair_coeff * * 1000 500 1 1\n";
   EXPECT_EQ(log_of(base + "timestep 3e-5\nrun 1", "dt_ok").find("WARNING"), std::string::npos);
   const std::string big = log_of(base + "timestep 1e-4\nrun 1", "dt_big");
-  EXPECT_NE(big.find("is above 0.3 m/(6 pi eta a_sq(h_min))"), std::string::npos) << big;
+  EXPECT_NE(big.find("is above 0.5 m/(6 pi eta a_sq(h_min))"), std::string::npos) << big;
   EXPECT_NE(big.find("for type pair 1 1"), std::string::npos);
   EXPECT_NE(big.find("use fix nve/sphere/clm"), std::string::npos);
   const std::string implicit = log_of(base + "unfix integrate\nfix integrate all nve/sphere/clm\n"

@@ -7,6 +7,8 @@
 #include "jeffrey_onishi_reference.h"
 #include "lammps_session.h"
 
+#include "library.h"
+
 #include <gtest/gtest.h>
 
 #include <mpi.h>
@@ -139,6 +141,7 @@ ShearedState sheared(MPI_Comm comm, const std::string &newton, const std::string
                      double *stiffness = nullptr)
 {
   LammpsSession lmp(comm);
+  if (style == "lubricate/clm/omp") lmp.run("package omp 2");
   lmp.run("newton " + newton +
           "\nunits lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
           "read_data " + packing_data);
@@ -184,7 +187,7 @@ TEST(ImplicitDrag, OpenMPStyleAgreesWithSerial)
 {
   {
     LammpsSession probe;
-    if (!probe.error_of("pair_style lubricate/clm/omp 1.0").empty())
+    if (!lammps_has_style(probe.handle(), "pair", "lubricate/clm/omp"))
       GTEST_SKIP() << "LAMMPS built without the OPENMP package: no lubricate/clm/omp";
   }
   const ShearedState serial = sheared(MPI_COMM_WORLD, "on", "lubricate/clm");

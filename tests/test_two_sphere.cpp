@@ -461,8 +461,8 @@ TEST(TwoSphere, LubricationTimestepWarningInRealUnits)
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     return text.find("touching pairs is integrated unstably") != std::string::npos;
   };
-  // the warning is at 0.3 of the single-pair time (the explicit step a dense suspension
+  // the warning is at half the single-pair time (the explicit step a dense suspension
   // needs, bench/timestep_scan.py)
-  EXPECT_FALSE(warned_at(0.95 * 0.3 * smallest));
-  EXPECT_TRUE(warned_at(1.05 * 0.3 * smallest));
+  EXPECT_FALSE(warned_at(0.95 * 0.5 * smallest));
+  EXPECT_TRUE(warned_at(1.05 * 0.5 * smallest));
 }

@@ -38,8 +38,10 @@ DT_C2D = 2e-5    # ../constraint2d/in.constraint2d: explicit (fix setforce), at 
 
 # the three regimes of the seed: the set of PARAMS and its timestep (the swept rates are
 # in the study's config: rates: {a: [...], b: [...], c: [...]})
+# (a) at 2e-4: fix nve/sphere/clm takes the squeeze resistance implicitly and the contact
+# spring (kn 1e5) allows it (bench/timestep_scan.py: both limits unchanged from explicit 2e-5)
 REGIMES = {
-    "a": dict(set="viscous", dt=1e-4),        # gdot/gdot_0 0.01-1 through F_CL, St 0.05
+    "a": dict(set="viscous", dt=2e-4),        # gdot/gdot_0 0.01-1 through F_CL, St 0.05
     "b": dict(set="onset_st1", dt=1e-4),      # St 0.1-10
     "c": dict(set="onset_st300", dt=3e-7),    # St 30-1000
 }

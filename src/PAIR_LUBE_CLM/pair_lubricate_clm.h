@@ -134,7 +134,7 @@ class PairLubricateCLM : public Pair {
   static constexpr double OVERLAP_WARN = 0.1;
   // the explicit step that resolves the squeeze resistance of a dense suspension, as a
   // fraction of the single-pair time m/X(h_min): bench/timestep_scan.py on the main example
-  static constexpr double DENSE_LUBE_FRACTION = 0.3;
+  static constexpr double DENSE_LUBE_FRACTION = 0.5;
   void check_timestep();
   void warn_overlaps();
   // init-time summary of the settings in the log (printed when it changes)

@@ -53,13 +53,19 @@ struct ForceTorqueSink {
   }
   void add_squeeze(int i, double c, const double n[3])
   {
-    double *s = squeeze[i];
-    s[0] += c * n[0] * n[0];
-    s[1] += c * n[1] * n[1];
-    s[2] += c * n[2] * n[2];
-    s[3] += c * n[0] * n[1];
-    s[4] += c * n[0] * n[2];
-    s[5] += c * n[1] * n[2];
+    double v[6];
+    squeeze_tensor(c, n, v);
+    for (int k = 0; k < 6; k++) squeeze[i][k] += v[k];
+  }
+  // c n n^T as xx yy zz xy xz yz
+  static void squeeze_tensor(double c, const double n[3], double v[6])
+  {
+    v[0] = c * n[0] * n[0];
+    v[1] = c * n[1] * n[1];
+    v[2] = c * n[2] * n[2];
+    v[3] = c * n[0] * n[1];
+    v[4] = c * n[0] * n[2];
+    v[5] = c * n[1] * n[2];
   }
 };
 

@@ -41,8 +41,8 @@ struct PairLubricateCLMOMP::ThreadSink : ForceTorqueSink {
   // the self resistance is shared between threads, like the per-atom virial parts
   void add_squeeze(int i, double c, const double n[3])
   {
-    const double v[6] = {c * n[0] * n[0], c * n[1] * n[1], c * n[2] * n[2],
-                         c * n[0] * n[1], c * n[0] * n[2], c * n[1] * n[2]};
+    double v[6];
+    squeeze_tensor(c, n, v);
     double *s = squeeze[i];
     for (int k = 0; k < 6; k++) {
 #if defined(_OPENMP)

@@ -153,33 +153,39 @@ TEST(Fit, RejectsUnknownAndFixedKeys) {
                std::invalid_argument);
 }
 
-TEST(Fit, ReadsScaledRateAndRelativeViscosityColumns) {
-  const std::string path = ::testing::TempDir() + "lubeclm_fit_columns.csv";
+// read_observations() of a CSV with this text, with eta_f = 2 in the parameter file
+std::vector<Observation> observations_of(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
   {
     std::ofstream out(path);
-    out << "# DEM flow curve\nphi,gdot_over_gdot0,eta_r,stderr,Z\n0.55,0.1,200,10,4.1\n";
+    out << text;
   }
   ModelParameters p;
   p.eta_f = 2.0;
   const auto data = read_observations(path, p);
+  std::remove(path.c_str());
+  return data;
+}
+
+TEST(Fit, ReadsScaledRateAndRelativeViscosityColumns) {
+  const auto data = observations_of(
+      "lubeclm_fit_columns.csv", "# DEM flow curve\nphi,gdot_over_gdot0,eta_r,stderr,Z\n0.55,0.1,200,10,4.1\n");
+  ModelParameters p;
+  p.eta_f = 2.0;
   ASSERT_EQ(data.size(), 1u);
   const double gdot = 0.1 * p.F_CL / (1.5 * M_PI * p.eta_f * p.d * p.d);
   EXPECT_NEAR(data[0].gdot, gdot, 1e-15);
   EXPECT_NEAR(data[0].ln_sigma, std::log(200.0 * 2.0 * gdot), 1e-12);
   EXPECT_NEAR(data[0].sd_ln_sigma, 0.05, 1e-15);
   EXPECT_FALSE(data[0].has_pressure);
-  std::remove(path.c_str());
 }
 
 TEST(Fit, ReadsTheMaterialOfEachRow) {
-  const std::string path = ::testing::TempDir() + "lubeclm_fit_material.csv";
-  {
-    std::ofstream out(path);
-    out << "phi,gdot_over_gdot0,eta_r,eta_f,k_n\n0.55,0.1,200,0.5,300\n0.55,0.1,200,0,0\n";
-  }
+  const auto data = observations_of(
+      "lubeclm_fit_material.csv",
+      "phi,gdot_over_gdot0,eta_r,eta_f,k_n\n0.55,0.1,200,0.5,300\n0.55,0.1,200,0,0\n");
   ModelParameters p;
   p.eta_f = 2.0;
-  const auto data = read_observations(path, p);
   ASSERT_EQ(data.size(), 2u);
   EXPECT_EQ(data[0].eta_f, 0.5);
   EXPECT_EQ(data[0].k_n, 300.0);
@@ -188,7 +194,6 @@ TEST(Fit, ReadsTheMaterialOfEachRow) {
   EXPECT_NEAR(data[0].gdot, gdot, 1e-15);
   EXPECT_NEAR(data[0].ln_sigma, std::log(200.0 * 0.5 * gdot), 1e-12);
   EXPECT_NEAR(data[1].gdot, 0.1 * p.gdot_0(), 1e-15);
-  std::remove(path.c_str());
 }
 
 TEST(Fit, NamesTheMissingColumn) {
