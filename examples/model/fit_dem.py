@@ -134,7 +134,7 @@ def model_curves(tool, params, data, sets_by_regime):
     return curves
 
 
-def draw(curves, data, out):
+def draw(curves, data, out, sizes):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -160,8 +160,8 @@ def draw(curves, data, out):
         ax.set(xscale="log", yscale="log", title=titles[regime], xlabel=r"$\dot\gamma/\dot\gamma_0$")
         ax.legend(fontsize=7, loc="upper left")
     axes[0].set_ylabel(r"$\eta_r$")
-    fig.suptitle("DEM (points: mean and standard error over 3 packings, N = 1000) and the fitted "
-                 "model at the same conditions (lines: stable states, x: unstable)", fontsize=9)
+    fig.suptitle("DEM (points: mean and standard error, %s) and the fitted model at the same "
+                 "conditions (lines: stable states, x: unstable)" % sizes, fontsize=9)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -201,7 +201,8 @@ def main():
     report(args, rows, data, pdf, table, residuals, done.stderr.strip(), fitted)
     curves = model_curves(args.tool, path("dem_fit.params"), data,
                           {reg: (sets[REGIME_SET[reg]][3], sets[REGIME_SET[reg]][0]) for reg in "abc"})
-    draw(curves, data, path("fit_flow_curves.png"))
+    sizes = ", ".join(sorted({"N = %d, %d packings" % (r["N"], r["seeds"]) for r in rows}))
+    draw(curves, data, path("fit_flow_curves.png"), sizes)
     print("wrote " + " ".join(path(n) for n in ("dem_fit.params", "dem_fit_parameters.csv",
                                                    "dem_fit_residuals.csv", "dem_fit_report.md",
                                                    "fit_flow_curves.png")))
