@@ -1,0 +1,25 @@
+# The S-curve at phi = 0.58 (README.md, "The S-curve at N = 1000"): as scurve_phi0.57.yaml,
+# at phi_m of mu = 1 (the frictional branch diverges near here). The etar0 guesses (they set
+# F_CL, hence the rate) take the frictional branch ~3x higher than at 0.57.
+#   snakemake -s examples/stress_control/Snakefile -d examples/stress_control -j 2 \
+#             --rerun-triggers mtime --configfile examples/stress_control/config/scurve_phi0.58.yaml
+name: scurve_phi0.58
+output: scurve_phi0.58.csv
+N: 1000
+phi: 0.58
+seeds: [1, 2, 3]
+kn: 1.0e5
+min_strain: 10
+strain: 30                 # caps the steps: strain 30 at rate0 = 0.05
+stress:                    # etar0: expected eta_r, sets F_CL so that gdot ~ rate0 (St ~ 0.05)
+  - {value: 0.03, etar0: 33}
+  - {value: 0.1, etar0: 40}
+  - {value: 0.3, etar0: 110}
+  - {value: 1, etar0: 370}
+  - {value: 3, etar0: 1100}
+  - {value: 10, etar0: 3700}
+  - {value: 30, etar0: 6000}
+rate: []
+ranks: 1
+flowcurve: ../flowcurve/results_fit.csv
+params: ../model/dem_fit.params
