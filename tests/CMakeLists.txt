@@ -143,6 +143,13 @@ add_test(NAME analysis_flowcurve_scripts
                  ${PROJECT_SOURCE_DIR}/examples/flowcurve)
 set_tests_properties(analysis_force_pdf analysis_fit_scripts analysis_flowcurve_scripts
                      PROPERTIES LABELS unit TIMEOUT 300)
+if(TARGET lubeclm-model)
+  # fit_dem.py's change of units: constants recovered from points the model made in DEM units
+  add_test(NAME analysis_fit_dem
+           COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fit_dem.py
+                   $<TARGET_FILE:lubeclm-model>)
+  set_tests_properties(analysis_fit_dem PROPERTIES LABELS unit TIMEOUT 300)
+endif()
 
 # cmake --install into a temporary prefix: the documented layout, and the installed example
 # run from there with LAMMPS_PLUGIN_PATH, then continued from its restart file
