@@ -1,6 +1,7 @@
 # The reduced study (examples/flowcurve/README.md): N = 400, one packing seed, strain 3
 # (averages over strain 1-3), regimes (a)(b)(c), the h_max sensitivity, the 2D constraint.
-# About 20 minutes on 2 idle cores (53 points, 0.58 core-hours measured; 0.68 at 3 Matom-step/s).
+# 53 points: 0.58 core-hours measured (20 minutes on 2 idle cores) with the explicit step 1e-4;
+# now regime (a) at 2e-4 (fix nve/sphere/clm) and constraint2d at 2e-5: 0.52 at 3.4 Matom-step/s.
 #   examples/flowcurve/make_study.sh reduced
 study: reduced
 N: 400
