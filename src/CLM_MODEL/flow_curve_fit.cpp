@@ -11,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 
 #include "csv_table.h"
 #include "flow_curve.h"
@@ -89,10 +90,10 @@ struct FitProblem {
   const std::vector<Observation>& data;
 };
 
-double datum_distance(const Observation& o, const State& s) {
-  const double r = (std::log(s.sigma_xy) - o.ln_sigma) / o.sd_ln_sigma;
-  const double rp = o.has_pressure ? (std::log(s.P) - o.ln_P) / o.sd_ln_P : 0.0;
-  return r * r + rp * rp;
+// (ln model - ln data) / sd of sigma_xy and of P (0 for a datum without P)
+std::pair<double, double> datum_residuals(const Observation& o, const State& s) {
+  return {(std::log(s.sigma_xy) - o.ln_sigma) / o.sd_ln_sigma,
+          o.has_pressure ? (std::log(s.P) - o.ln_P) / o.sd_ln_P : 0.0};
 }
 
 // The data grouped by material: one model (and its pressure grid) per group.
@@ -135,30 +136,29 @@ int residuals(const gsl_vector* x, void* problem_ptr, gsl_vector* f) {
 
 }  // namespace
 
+ModelParameters material_of(const ModelParameters& p, const Observation& o) {
+  ModelParameters q = p;
+  if (o.eta_f > 0.0) q.eta_f = o.eta_f;
+  if (o.k_n > 0.0) q.k_n = o.k_n;
+  return q;
+}
+
 std::vector<FittedDatum> model_at_data(const ModelParameters& p,
                                        const std::vector<Observation>& data) {
   std::vector<FittedDatum> out(data.size());
   for (const auto& group : material_groups(data)) {
-    ModelParameters q = p;
-    const Observation& first = data[group.front()];
-    if (first.eta_f > 0.0) q.eta_f = first.eta_f;
-    if (first.k_n > 0.0) q.k_n = first.k_n;
-    const ConstitutiveModel model(q);
+    const ConstitutiveModel model(material_of(p, data[group.front()]));
     const FlowCurve curve(model);
     for (std::size_t i : group) {
       const Observation& o = data[i];
       double best = std::numeric_limits<double>::infinity();
       for (double pressure : curve.pressures_at_rate(o.phi, o.gdot)) {
         const State s = model.state(o.phi, o.gdot, pressure);
-        const double distance = datum_distance(o, s);
+        const auto [r_sigma, r_P] = datum_residuals(o, s);
+        const double distance = r_sigma * r_sigma + r_P * r_P;
         if (distance >= best) continue;
         best = distance;
-        FittedDatum& m = out[i];
-        m.reached = true;
-        m.sigma_xy = s.sigma_xy;
-        m.P = s.P;
-        m.residual_sigma = (std::log(s.sigma_xy) - o.ln_sigma) / o.sd_ln_sigma;
-        m.residual_P = o.has_pressure ? (std::log(s.P) - o.ln_P) / o.sd_ln_P : 0.0;
+        out[i] = {true, s.sigma_xy, s.P, r_sigma, r_P};
       }
     }
   }
@@ -189,8 +189,7 @@ std::vector<Observation> read_observations(const std::string& path, const ModelP
     if (c_k_n >= 0) o.k_n = row[c_k_n];
     if (!(o.eta_f >= 0.0) || !(o.k_n >= 0.0))
       throw std::runtime_error(where + "eta_f and k_n must be positive (0: the parameter file's)");
-    ModelParameters material = p;
-    if (o.eta_f > 0.0) material.eta_f = o.eta_f;
+    const ModelParameters material = material_of(p, o);
     o.gdot = rate_is_scaled ? row[c_rate] * material.gdot_0() : row[c_rate];
     const double value = row[c_stress];
     const double sigma = stress_is_viscosity ? value * material.eta_f * o.gdot : value;

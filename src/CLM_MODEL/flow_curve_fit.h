@@ -25,6 +25,9 @@ struct Observation {
   double k_n = 0.0;
 };
 
+// p with the datum's own eta_f and k_n where it has them.
+ModelParameters material_of(const ModelParameters& p, const Observation& o);
+
 // Reads a CSV with columns phi, gdot or gdot_over_gdot0, eta_r or sigma_xy, and optionally
 // P, stderr (standard error of the eta_r or sigma_xy column), P_stderr, and the datum's own
 // eta_f and k_n; other columns are ignored. gdot_0 and eta_f come from p where the row does

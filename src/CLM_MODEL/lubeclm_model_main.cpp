@@ -273,10 +273,10 @@ int run_fit(int argc, char** argv) {
     for (std::size_t i = 0; i < data.size(); ++i) {
       const Observation& o = data[i];
       const FittedDatum& m = fitted[i];
+      const ModelParameters material = material_of(result.fitted, o);
       const auto cell = [&](double v) { return m.reached ? CsvWriter::cell(v) : std::string("nan"); };
-      table.row({CsvWriter::cell(o.phi), CsvWriter::cell(o.gdot),
-                 CsvWriter::cell(o.eta_f > 0.0 ? o.eta_f : result.fitted.eta_f),
-                 CsvWriter::cell(o.k_n > 0.0 ? o.k_n : result.fitted.k_n),
+      table.row({CsvWriter::cell(o.phi), CsvWriter::cell(o.gdot), CsvWriter::cell(material.eta_f),
+                 CsvWriter::cell(material.k_n),
                  CsvWriter::cell(std::exp(o.ln_sigma)), cell(m.sigma_xy), cell(m.residual_sigma),
                  o.has_pressure ? CsvWriter::cell(std::exp(o.ln_P)) : std::string("nan"),
                  o.has_pressure ? cell(m.P) : std::string("nan"),

@@ -85,8 +85,8 @@ void FixNVESphereCLM::kick(double **squeeze)
   int *mask = atom->mask;
   int nlocal = atom->nlocal;
   if (igroup == atom->firstgroup) nlocal = atom->nfirst;
-  // dt S in mass units: S is force per velocity, dt ftm2v turns it into a mass
-  const double a = update->dt * force->ftm2v;
+  // dt S in mass units: S is force per velocity, dt ftm2v (= 2 dtf) turns it into a mass
+  const double a = 2.0 * dtf;
   const double dtfrotate = dtf / INERTIA;
 
   for (int i = 0; i < nlocal; i++) {
