@@ -42,6 +42,7 @@ except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy
              "or scripts/install-deps.sh)")
 
 START = os.path.join(HERE, "ness_sun_2016.params")
+REGIMES = study.REGIMES
 # The constants the data constrain (README.md says why the others stay as they are).
 FREE = ["alpha_hard_f", "alpha_hard_c", "alpha_K", "phi_m", "phi_0", "P_star", "mu_1m", "mu_10"]
 # A floor on the relative error of a point: three packings give a spread that is itself
@@ -85,15 +86,14 @@ def fit_data(rows, sets):
 
 
 def pdf_constants(rows):
-    """Mean pdf_b, pdf_c of the regime-(a) points and their spread over the points."""
-    b = np.array([r["pdf_b"] for r in rows if r["regime"] == "a" and r.get("pdf_b") == r.get("pdf_b")
-                  and r.get("pdf_b") is not None])
-    c = np.array([r["pdf_c"] for r in rows if r["regime"] == "a" and r.get("pdf_c") == r.get("pdf_c")
-                  and r.get("pdf_c") is not None])
-    if len(b) == 0:
+    """Mean pdf_b, pdf_c of the regime-(a) points that have them, and their spread."""
+    have = [r for r in rows if r["regime"] == "a"
+            and all(math.isfinite(r.get(k, math.nan)) for k in ("pdf_b", "pdf_c"))]
+    if not have:
         return None
-    return (b.mean(), b.std(ddof=1) if len(b) > 1 else math.nan,
-            c.mean(), c.std(ddof=1) if len(c) > 1 else math.nan, len(b))
+    b, c = (np.array([r[k] for r in have]) for k in ("pdf_b", "pdf_c"))
+    spread = lambda x: x.std(ddof=1) if len(x) > 1 else math.nan    # noqa: E731
+    return b.mean(), spread(b), c.mean(), spread(c), len(have)
 
 
 def write_csv(path, rows, names):
@@ -200,15 +200,13 @@ def main():
         residuals = list(csv.DictReader(f))
     report(args, rows, data, pdf, table, residuals, done.stderr.strip(), fitted)
     curves = model_curves(args.tool, path("dem_fit.params"), data,
-                          {reg: (sets[REGIME_SET[reg]][3], sets[REGIME_SET[reg]][0]) for reg in "abc"})
+                          {reg: (sets[REGIMES[reg]["set"]][3], sets[REGIMES[reg]["set"]][0])
+                           for reg in "abc"})
     sizes = ", ".join(sorted({"N = %d, %d packings" % (r["N"], r["seeds"]) for r in rows}))
     draw(curves, data, path("fit_flow_curves.png"), sizes)
     print("wrote " + " ".join(path(n) for n in ("dem_fit.params", "dem_fit_parameters.csv",
                                                    "dem_fit_residuals.csv", "dem_fit_report.md",
                                                    "fit_flow_curves.png")))
-
-
-REGIME_SET = {k: v["set"] for k, v in study.REGIMES.items()}
 
 
 def report(args, rows, data, pdf, table, residuals, summary, fitted_raw):

@@ -12,6 +12,7 @@ flow curve of the same phi from a study CSV of ../flowcurve (regime (a)).
 import argparse
 import csv
 import io
+import math
 import os
 import subprocess
 
@@ -39,8 +40,8 @@ def flowcurve_points(path, phi):
         if r["regime"] != "a" or abs(float(r["phi"]) - phi) > 1e-9 or float(r["hmax"]) != 0.05:
             continue
         rate, eta, se = float(r["gdot_over_gdot0"]), float(r["eta_r"]), float(r["eta_r_se"])
-        out.append(dict(sigma_hat=eta * rate / (1.5 * 3.141592653589793),
-                        sigma_hat_err=se * rate / (1.5 * 3.141592653589793), rate_hat=rate,
+        out.append(dict(sigma_hat=eta * rate / (1.5 * math.pi),
+                        sigma_hat_err=se * rate / (1.5 * math.pi), rate_hat=rate,
                         rate_hat_err=0.0, eta_r=eta, eta_r_err=se, seeds=r["seeds"], N=r["N"]))
     return out
 
