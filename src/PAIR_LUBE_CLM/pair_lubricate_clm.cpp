@@ -478,6 +478,9 @@ void PairLubricateCLM::coeff(int narg, char **arg)
 
 void PairLubricateCLM::init_style()
 {
+  // asked for again by fix nve/sphere/clm's init() (after this one) as long as it exists
+  squeeze_wanted = false;
+  comm_reverse = 0;
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR,
                "Pair style lubricate/clm requires per-atom radius, rmass, omega and torque "
