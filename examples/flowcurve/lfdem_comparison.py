@@ -27,6 +27,9 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(REPO, "examples", "workflow"))
+import run_point  # noqa: E402
+import study  # noqa: E402
 import summarize  # noqa: E402
 
 PHI, N, SEED, STRAIN, WINDOW = 0.55, 1000, 1, 1.0, 0.5
@@ -50,22 +53,18 @@ def runs():
 
 def run_one(lmp, name, st, kn, hmax, dt, integrate, nice):
     rundir = os.path.join(HERE, "runs_lfdem", name)
-    log = os.path.join(rundir, "log.lammps")
-    if os.path.exists(log) and "Total wall time" in open(log).read():
+    if run_point.finished_log(os.path.join(rundir, "log.lammps")):
         return rundir
     os.makedirs(rundir, exist_ok=True)
     nout = max(10, 10 * round(0.01 / (st * dt) / 10))
-    args = ["nice", "-n", str(nice), lmp, "-in", os.path.join(HERE, "in.flowcurve"),
-            "-log", "log.lammps", "-screen", "none",
-            "-var", "exdir", os.path.join(REPO, "examples"),
-            "-var", "plugin", os.path.join(os.path.dirname(lmp), "lubricateclmplugin.so"),
-            "-var", "params", os.path.join(REPO, "potentials", "ness_sun_2016.clm"),
-            "-var", "gdot", repr(st), "-var", "fcl", "1e10", "-var", "kn", repr(kn),
-            "-var", "phi", repr(PHI), "-var", "N", str(N), "-var", "seed", str(SEED),
-            "-var", "strain", repr(STRAIN), "-var", "dt", repr(dt), "-var", "nout", str(nout),
-            "-var", "hmax", repr(hmax), "-var", "vcorr", "0", "-var", "integrate", integrate]
+    point = dict(kind="flow", input="flowcurve/in.flowcurve",
+                 var=dict(gdot=repr(st), fcl="1e10", kn=repr(kn), phi=repr(PHI), N=N, seed=SEED,
+                          strain=repr(STRAIN), dt=repr(dt), nout=nout, hmax=repr(hmax), vcorr=0,
+                          integrate=integrate))
+    plugin = os.path.join(os.path.dirname(lmp), "lubricateclmplugin.so")
     print(f"running {name} ...", file=sys.stderr, flush=True)
-    subprocess.run(args, cwd=rundir, check=True)
+    subprocess.run(["nice", "-n", str(nice), lmp] + study.lmp_args(point, plugin), cwd=rundir,
+                   check=True)
     return rundir
 
 
