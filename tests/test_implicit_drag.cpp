@@ -137,21 +137,29 @@ class PackingEnvironment : public ::testing::Environment {
 };
 const auto *packing_environment = ::testing::AddGlobalTestEnvironment(new PackingEnvironment);
 
+// the runs below: the packing read, the model (style lubricate/clm or /omp) from the affine
+// flow, and the shear with the implicit fix
+std::string start_of(const std::string &newton)
+{
+  return "newton " + newton +
+      "\nunits lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+      "read_data " + packing_data + "\n";
+}
+std::string model_of(const std::string &style)
+{
+  return "pair_style " + style + " 1.0\npair_coeff * * 1.0e5 2.857e4 1.0 0.05\n"
+      "neighbor 0.1 bin\nneigh_modify delay 0 every 1 check yes\n"
+      "velocity all ramp vx 0.0 $(0.5*ly) y 0.0 $(ly) sum yes\n";
+}
+const std::string SHEAR = "fix integrate all nve/sphere/clm\n"
+                          "fix shear all deform 1 xy erate 0.5 remap v\ntimestep 2e-4\nthermo 0\n";
+
 ShearedState sheared(MPI_Comm comm, const std::string &newton, const std::string &style,
                      double *stiffness = nullptr)
 {
   LammpsSession lmp(comm);
   if (style == "lubricate/clm/omp") lmp.run("package omp 2");
-  lmp.run("newton " + newton +
-          "\nunits lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
-          "read_data " + packing_data);
-  lmp.run("pair_style " + style + " 1.0\npair_coeff * * 1.0e5 2.857e4 1.0 0.05\n" +
-          SPRING_COMPUTES +
-          "neighbor 0.1 bin\nneigh_modify delay 0 every 1 check yes\n"
-          "velocity all ramp vx 0.0 $(0.5*ly) y 0.0 $(ly) sum yes\n"
-          "fix integrate all nve/sphere/clm\n"
-          "fix shear all deform 1 xy erate 0.5 remap v\ntimestep 2e-4\nthermo 0\n"
-          "run 300 post no");
+  lmp.run(start_of(newton) + model_of(style) + SPRING_COMPUTES + SHEAR + "run 300 post no");
   if (stiffness) {
     lmp.run("variable ratio equal f_integrate");
     *stiffness = lmp.variable("ratio");
@@ -202,27 +210,21 @@ TEST(ImplicitDrag, OpenMPStyleAgreesWithSerial)
 TEST(ImplicitDrag, RestartContinuesTheRun)
 {
   const std::string file = "implicit_drag_restart.bin";
-  const std::string shear = "fix integrate all nve/sphere/clm\n"
-                            "fix shear all deform 1 xy erate 0.5 remap v\ntimestep 2e-4\nthermo 0\n";
-  const std::string model = "pair_style lubricate/clm 1.0\npair_coeff * * 1.0e5 2.857e4 1.0 0.05\n"
-                            "neighbor 0.1 bin\nneigh_modify delay 0 every 1 check yes\n"
-                            "velocity all ramp vx 0.0 $(0.5*ly) y 0.0 $(ly) sum yes\n";
-  const std::string start = "units lj\natom_style sphere\natom_modify map array\n"
-                            "comm_modify vel yes\nread_data " + packing_data + "\n";
+  const std::string start = start_of("on"), model = model_of("lubricate/clm");
   ShearedState straight, restarted;
   {
     LammpsSession lmp;
-    lmp.run(start + model + shear + "run 200 post no\nrun 200 post no");
+    lmp.run(start + model + SHEAR + "run 200 post no\nrun 200 post no");
     straight = sheared_state(lmp, 0.5);
   }
   {
     LammpsSession lmp;
-    lmp.run(start + model + shear + "run 200 post no\nwrite_restart " + file);
+    lmp.run(start + model + SHEAR + "run 200 post no\nwrite_restart " + file);
   }
   {
     LammpsSession lmp;
     lmp.run("read_restart " + file + "\ncomm_modify vel yes\nneighbor 0.1 bin\n"
-            "neigh_modify delay 0 every 1 check yes\n" + shear + "run 200 post no");
+            "neigh_modify delay 0 every 1 check yes\n" + SHEAR + "run 200 post no");
     restarted = sheared_state(lmp, 0.5);
   }
   if (is_rank0()) std::remove(file.c_str());
