@@ -62,6 +62,7 @@ lubeclm_lammps_test(decomposition 4 test_decomposition.cpp)
 lubeclm_lammps_test(write_data 1 test_write_data.cpp)
 lubeclm_lammps_test(stress_split 1 test_stress_split.cpp)
 lubeclm_lammps_test(implicit_drag 2 test_implicit_drag.cpp)
+lubeclm_lammps_test(batched_kernel 2 test_batched_kernel.cpp)
 
 add_subdirectory(model)
 

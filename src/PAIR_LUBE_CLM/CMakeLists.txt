@@ -19,8 +19,12 @@ target_link_libraries(lubricateclmplugin PRIVATE lammps lubeclm_kernels)
 set_target_properties(lubricateclmplugin PROPERTIES
   PREFIX ""
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-# -fno-semantic-interposition: calls inside the plugin bind locally and inline
-target_compile_options(lubricateclmplugin PRIVATE -Wall -Wextra -O3 -fno-semantic-interposition)
+# -fno-semantic-interposition: calls inside the plugin bind locally and inline;
+# -fno-math-errno -fno-trapping-math: sqrt and a guarded division need no branch, so the
+# batched pair loops vectorise (no value changes: the plugin reads neither errno nor FP traps);
+# -fopenmp-simd: the SIMD declaration of libmvec's log (simd_math.h; no OpenMP runtime needed)
+target_compile_options(lubricateclmplugin PRIVATE -Wall -Wextra -O3 -fno-semantic-interposition
+                       -fno-math-errno -fno-trapping-math -fopenmp-simd)
 
 # The pair loop runs ~13% fewer instructions with AVX2 + FMA (cachegrind, README "Speed"):
 # used when the build machine has them; -DLUBECLM_ARCH_FLAGS="" (portable) or
@@ -40,6 +44,24 @@ endif()
 separate_arguments(lubeclm_arch UNIX_COMMAND "${LUBECLM_ARCH_FLAGS}")
 target_compile_options(lubricateclmplugin PRIVATE ${lubeclm_arch})
 message(STATUS "lubricate/clm plugin instruction set: ${LUBECLM_ARCH_FLAGS}")
+# glibc's libmvec: the SIMD log of the batched pair loop
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_FLAGS "-fopenmp-simd ${LUBECLM_ARCH_FLAGS}")
+set(CMAKE_REQUIRED_LIBRARIES mvec)
+check_cxx_source_compiles("#include <cmath>
+#pragma omp declare simd notinbranch
+extern \"C\" double log(double) noexcept;
+double y[64];
+int main() {
+#pragma omp simd
+  for (int i = 0; i < 64; i++) y[i] = std::log(1.0 + i);
+  return y[3] > 0.0 ? 0 : 1; }" LUBECLM_HAS_LIBMVEC)
+unset(CMAKE_REQUIRED_FLAGS)
+unset(CMAKE_REQUIRED_LIBRARIES)
+if(LUBECLM_HAS_LIBMVEC)
+  target_compile_definitions(lubricateclmplugin PRIVATE LUBECLM_LIBMVEC)
+  target_link_libraries(lubricateclmplugin PRIVATE mvec)
+endif()
 target_compile_definitions(lubricateclmplugin PRIVATE LAMMPS_VERSION_NUMBER=${LAMMPS_VERSION_NUMBER}
   LUBECLM_VERSION="${LUBECLM_VERSION}")
 

@@ -15,6 +15,7 @@
 
 #include <cmath>
 
+#include "lubeclm_inline.h"
 #include "vec3.h"
 
 namespace LubeCLM {
@@ -54,10 +55,10 @@ struct ContactCoeffs {
 };
 
 // Coulomb limit of the tangential force for a normal load fn (>= 0).
-inline double coulomb_limit(const ContactCoeffs &c, FrictionRule rule, double fn)
+LUBECLM_ALWAYS_INLINE double coulomb_limit(const ContactCoeffs &c, FrictionRule rule, double fn)
 {
-  if (fn <= c.fcl) return 0.0;
-  return rule == FrictionRule::CLM ? c.mu * fn : c.mu * (fn - c.fcl);
+  const double limit = rule == FrictionRule::CLM ? c.mu * fn : c.mu * (fn - c.fcl);
+  return fn <= c.fcl ? 0.0 : limit;
 }
 
 struct ContactForce {
@@ -71,7 +72,7 @@ struct ContactForce {
    vt_surface = relative tangential velocity of the surfaces at the contact
    point; shear = accumulated tangential displacement (history), changed in
    place as the mode allows. */
-inline ContactForce contact_force(const ContactCoeffs &c, FrictionRule rule, const Separation &sep,
+LUBECLM_ALWAYS_INLINE ContactForce contact_force(const ContactCoeffs &c, FrictionRule rule, const Separation &sep,
                                   double radsum, const double vt_surface[3], double dt,
                                   double shear[3], HistoryMode mode)
 {
@@ -81,21 +82,22 @@ inline ContactForce contact_force(const ContactCoeffs &c, FrictionRule rule, con
   out.fn = std::fabs(out.fn_over_r * sep.r);
   out.frictional = out.fn > c.fcl;
 
+  // written without branches (selects, multiplications by 1 or 0, which are exact)
+  // so that a batched loop vectorises it
   const bool advance = mode == HistoryMode::Advance;
-  if (advance) {
-    shear[0] += vt_surface[0] * dt;
-    shear[1] += vt_surface[1] * dt;
-    shear[2] += vt_surface[2] * dt;
-  }
+  const double advance_dt = advance ? dt : 0.0;
+  shear[0] += vt_surface[0] * advance_dt;
+  shear[1] += vt_surface[1] * advance_dt;
+  shear[2] += vt_surface[2] * advance_dt;
   // |u|^2 != 0 exactly when |u| != 0: no sqrt needed for the test below
   const double shrmag2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
-  if (advance) {
-    // keep the spring in the current tangent plane
-    const double rsht = (shear[0] * del[0] + shear[1] * del[1] + shear[2] * del[2]) * sep.rsqinv;
-    shear[0] -= rsht * del[0];
-    shear[1] -= rsht * del[1];
-    shear[2] -= rsht * del[2];
-  }
+  // keep the spring in the current tangent plane (when advancing)
+  const double rsht = advance
+      ? (shear[0] * del[0] + shear[1] * del[1] + shear[2] * del[2]) * sep.rsqinv
+      : 0.0;
+  shear[0] -= rsht * del[0];
+  shear[1] -= rsht * del[1];
+  shear[2] -= rsht * del[2];
 
   out.ft[0] = -(c.kt * shear[0]);
   out.ft[1] = -(c.kt * shear[1]);
@@ -103,21 +105,56 @@ inline ContactForce contact_force(const ContactCoeffs &c, FrictionRule rule, con
 
   const double fs = std::sqrt(out.ft[0] * out.ft[0] + out.ft[1] * out.ft[1] + out.ft[2] * out.ft[2]);
   const double limit = coulomb_limit(c, rule, out.fn);
-  if (fs > limit) {
-    if (shrmag2 != 0.0) {
-      // slide: shorten the spring to the Coulomb limit (to zero when frictionless)
-      const double scale = limit / fs;
-      if (mode != HistoryMode::ReadOnly) {
-        shear[0] *= scale;
-        shear[1] *= scale;
-        shear[2] *= scale;
-      }
-      out.ft[0] *= scale;
-      out.ft[1] *= scale;
-      out.ft[2] *= scale;
-    } else {
-      out.ft[0] = out.ft[1] = out.ft[2] = 0.0;
-    }
+  // slide: shorten the spring to the Coulomb limit (to zero when frictionless; a
+  // zero spring gives no force)
+  // (sliding means fs > limit >= 0, so fs_safe = fs there: the division is
+  // done unconditionally without ever dividing by zero)
+  const bool slide = fs > limit;
+  const double fs_safe = fs > 0.0 ? fs : 1.0;
+  const double ratio = limit / fs_safe;
+  const double scale = slide ? (shrmag2 != 0.0 ? ratio : 0.0) : 1.0;
+  const double spring_scale = mode != HistoryMode::ReadOnly ? scale : 1.0;
+  shear[0] *= spring_scale;
+  shear[1] *= spring_scale;
+  shear[2] *= spring_scale;
+  out.ft[0] *= scale;
+  out.ft[1] *= scale;
+  out.ft[2] *= scale;
+  return out;
+}
+
+// The contact of a touching pair as the pair loops apply it: the sliding
+// velocity of the surfaces at the contact point drives contact_force(); the
+// force on i (on j: minus it) and the torques of the tangential force.
+struct ContactPair {
+  ContactForce c;
+  double fi[3], ti[3], tj[3];
+};
+
+LUBECLM_ALWAYS_INLINE ContactPair contact_pair(const ContactCoeffs &cc, FrictionRule rule,
+                                               const Separation &sep, double radi, double radj,
+                                               const double vij[3], const double wi[3],
+                                               const double wj[3], double dt, double shear[3],
+                                               HistoryMode mode)
+{
+  const double *del = sep.del;
+  const double rinv = sep.rinv, rsqinv = sep.rsqinv;
+  const double vnnr = dot3(vij, del);
+  const double vt[3] = {vij[0] - del[0] * vnnr * rsqinv, vij[1] - del[1] * vnnr * rsqinv,
+                        vij[2] - del[2] * vnnr * rsqinv};
+  const double wr[3] = {(radi * wi[0] + radj * wj[0]) * rinv, (radi * wi[1] + radj * wj[1]) * rinv,
+                        (radi * wi[2] + radj * wj[2]) * rinv};
+  const double vtr[3] = {vt[0] - (del[2] * wr[1] - del[1] * wr[2]),
+                         vt[1] - (del[0] * wr[2] - del[2] * wr[0]),
+                         vt[2] - (del[1] * wr[0] - del[0] * wr[1])};
+  ContactPair out;
+  out.c = contact_force(cc, rule, sep, radi + radj, vtr, dt, shear, mode);
+  for (int k = 0; k < 3; k++) out.fi[k] = del[k] * out.c.fn_over_r + out.c.ft[k];
+  double tor[3];
+  cross3(del, out.c.ft, tor);
+  for (int k = 0; k < 3; k++) {
+    out.ti[k] = -radi * (rinv * tor[k]);
+    out.tj[k] = -radj * (rinv * tor[k]);
   }
   return out;
 }

@@ -38,6 +38,8 @@
 
 #include <cmath>
 
+#include "lubeclm_inline.h"
+#include "simd_math.h"
 #include "vec3.h"
 
 namespace LubeCLM {
@@ -206,30 +208,40 @@ inline ResistanceCoeffs resistance_coeffs(double ai, double aj, ResistanceSet se
   return c;
 }
 
+// The resistances of the laws with the symmetric gap (JeffreyOnishi, Seed)
+// at x = xi, given 1/x and ln(1/x): no call, so a batched loop vectorises it.
+LUBECLM_ALWAYS_INLINE Resistance resistance_shared_gap(const ResistanceCoeffs &c, double x,
+                                                       double inv_x, double log_inv_x)
+{
+  Resistance r;
+  r.squeeze_i = r.squeeze_j = c.squeeze_i.at(x, inv_x, log_inv_x);
+  r.shear_i = r.shear_j = c.shear_i.at(x, inv_x, log_inv_x);
+  r.pump_i = c.pump_i.at(x, inv_x, log_inv_x);
+  r.pump_j = c.pump_j.at(x, inv_x, log_inv_x);
+  r.sliding = c.sliding.at(x, inv_x, log_inv_x);
+  r.tilt = c.tilt.at(x, inv_x, log_inv_x);
+  return r;
+}
+
 // The resistances at effective gap heff (> 0, already clamped): one log and
 // one division for the laws with the symmetric gap, one of each per side for
 // the stock law.
-inline Resistance resistance(const ResistanceCoeffs &c, double heff)
+LUBECLM_ALWAYS_INLINE Resistance resistance(const ResistanceCoeffs &c, double heff)
 {
   const double xi = heff * c.inv_scale_i;
   const double inv_i = 1.0 / xi, log_i = -std::log(xi);
+  if (c.shared_gap) return resistance_shared_gap(c, xi, inv_i, log_i);
   Resistance r;
   r.squeeze_i = c.squeeze_i.at(xi, inv_i, log_i);
   r.shear_i = c.shear_i.at(xi, inv_i, log_i);
   r.pump_i = c.pump_i.at(xi, inv_i, log_i);
   r.sliding = c.sliding.at(xi, inv_i, log_i);
   r.tilt = c.tilt.at(xi, inv_i, log_i);
-  if (c.shared_gap) {
-    r.squeeze_j = r.squeeze_i;
-    r.shear_j = r.shear_i;
-    r.pump_j = c.pump_j.at(xi, inv_i, log_i);
-  } else {
-    const double xj = heff * c.inv_scale_j;
-    const double inv_j = 1.0 / xj, log_j = -std::log(xj);
-    r.squeeze_j = c.squeeze_j.at(xj, inv_j, log_j);
-    r.shear_j = c.shear_j.at(xj, inv_j, log_j);
-    r.pump_j = c.pump_j.at(xj, inv_j, log_j);
-  }
+  const double xj = heff * c.inv_scale_j;
+  const double inv_j = 1.0 / xj, log_j = -std::log(xj);
+  r.squeeze_j = c.squeeze_j.at(xj, inv_j, log_j);
+  r.shear_j = c.shear_j.at(xj, inv_j, log_j);
+  r.pump_j = c.pump_j.at(xj, inv_j, log_j);
   return r;
 }
 
@@ -250,7 +262,7 @@ struct LubricationForces {
 };
 
 // the Jeffrey-Onishi pair resistance (two tangential modes)
-inline LubricationForces pair_forces_jo(const ResistanceCoeffs &c, const Resistance &r,
+LUBECLM_ALWAYS_INLINE LubricationForces pair_forces_jo(const ResistanceCoeffs &c, const Resistance &r,
                                         const double n[3], const double vij[3],
                                         const double wi[3], const double wj[3], double drag)
 {
@@ -291,7 +303,7 @@ inline LubricationForces pair_forces_jo(const ResistanceCoeffs &c, const Resista
 // relative surface velocity): a per-sphere shear force with its lever-arm
 // torque at the point of closest approach, and a pump torque on the
 // tangential part of omega_i - omega_j.
-inline LubricationForces pair_forces_pump(const ResistanceCoeffs &c, const Resistance &r,
+LUBECLM_ALWAYS_INLINE LubricationForces pair_forces_pump(const ResistanceCoeffs &c, const Resistance &r,
                                           bool surface_velocity, const double n[3],
                                           const double vij[3], const double wi[3],
                                           const double wj[3], double drag, double spin)
@@ -331,7 +343,7 @@ inline LubricationForces pair_forces_pump(const ResistanceCoeffs &c, const Resis
   return out;
 }
 
-inline LubricationForces pair_forces(ResistanceSet law, const ResistanceCoeffs &c,
+LUBECLM_ALWAYS_INLINE LubricationForces pair_forces(ResistanceSet law, const ResistanceCoeffs &c,
                                      const Resistance &r, const double n[3], const double vij[3],
                                      const double wi[3], const double wj[3], double drag,
                                      double spin)

@@ -35,7 +35,7 @@ static constexpr double BIG = 1.0e300;
 static const char STYLE_NAME[] = "Pair style lubricate/clm";
 static const char STYLE_USAGE[] =
     "pair_style lubricate/clm eta_f [hmin f] [hmax f] [resistance jo|seed|poly] [pump kk|seed] "
-    "[friction clm|lfdem]";
+    "[friction clm|lfdem] [kernel batched|scalar]";
 static const char COEFF_NAME[] = "Pair coeff lubricate/clm";
 static const char COEFF_USAGE[] = "pair_coeff I J kn kt mu F_CL";
 
@@ -344,13 +344,15 @@ void PairLubricateCLM::settings(int narg, char **arg)
   resistance_set = ResistanceSet::JeffreyOnishi;
   pump_form = PumpForm::KimKarrila;
   friction_rule = FrictionRule::CLM;
+  kernel = Kernel::Batched;
 
   bool pump_given = false;
   int iarg = 1;
   while (iarg < narg) {
     const std::string key = arg[iarg];
     // an unknown word first: a stray number is an extra argument, not a keyword without value
-    if (key != "hmin" && key != "hmax" && key != "pump" && key != "friction" && key != "resistance")
+    if (key != "hmin" && key != "hmax" && key != "pump" && key != "friction" && key != "resistance" &&
+        key != "kernel")
       error->all(FLERR, "Unknown pair_style lubricate/clm keyword: {} (usage: {})", key,
                  STYLE_USAGE);
     if (iarg + 1 >= narg)
@@ -385,6 +387,13 @@ void PairLubricateCLM::settings(int narg, char **arg)
       else
         error->all(FLERR, "Pair style lubricate/clm: resistance must be jo, seed or poly, not {}",
                    val);
+    } else if (key == "kernel") {
+      if (val == "batched")
+        kernel = Kernel::Batched;
+      else if (val == "scalar")
+        kernel = Kernel::Scalar;
+      else
+        error->all(FLERR, "Pair style lubricate/clm: kernel must be batched or scalar, not {}", val);
     }
     iarg += 2;
   }
@@ -648,7 +657,9 @@ double PairLubricateCLM::init_one(int i, int j)
   if (atom_ntypes != atom->ntypes || static_cast<int>(geometry_table.size()) != n * n) {
     atom_ntypes = atom->ntypes;
     geometry_table.assign(n * n, PairGeometry{-1.0, -1.0, 0.0, 0.0, 0.0, {}});
+    contact_table.assign(n * n, LubeCLM::ContactCoeffs{0.0, 0.0, 0.0, 0.0});
   }
+  contact_table[i * n + j] = contact_table[j * n + i] = {kn[i][j], kt[i][j], mu[i][j], fcl[i][j]};
   if (maxrad[i] > 0.0 && maxrad[j] > 0.0) {
     geometry_table[i * n + j] = geometry(maxrad[i], maxrad[j]);
     geometry_table[j * n + i] = geometry(maxrad[j], maxrad[i]);

@@ -17,15 +17,8 @@
 #include <vector>
 
 #include "contact_law.h"
+#include "lubeclm_inline.h"
 #include "lubrication_law.h"
-
-// the per-pair laws are inlined into the pair loop even where the compiler's
-// size heuristics would not (a call costs a struct of 15 doubles via memory)
-#if defined(__GNUC__)
-#define LUBECLM_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define LUBECLM_ALWAYS_INLINE inline
-#endif
 
 namespace LAMMPS_NS {
 
@@ -74,9 +67,10 @@ class PairLubricateCLM : public Pair {
   double virial_part[NPARTS][NVIRIAL];
   double **vatom_part;
 
+  // kn, kt, mu, F_CL of a type pair (tabulated by init_one())
   LubeCLM::ContactCoeffs contact_coeffs(int itype, int jtype) const
   {
-    return {kn[itype][jtype], kt[itype][jtype], mu[itype][jtype], fcl[itype][jtype]};
+    return contact_table[itype * (atom_ntypes + 1) + jtype];
   }
   double fluid_viscosity() const { return eta; }
 
@@ -111,6 +105,7 @@ class PairLubricateCLM : public Pair {
     LubeCLM::ResistanceCoeffs coeffs;
   };
   std::vector<PairGeometry> geometry_table;    // (ntypes+1)^2, filled by init_one()
+  std::vector<LubeCLM::ContactCoeffs> contact_table;    // (ntypes+1)^2, by init_one()
   PairGeometry geometry(double ai, double aj) const;
   const PairGeometry &geometry_of(int itype, int jtype, double ai, double aj,
                                   PairGeometry &scratch) const
@@ -161,9 +156,35 @@ class PairLubricateCLM : public Pair {
 
   void allocate();
   void clear_virial_parts();
+  // the pair loop: scalar (every law, and the steps that tally), or batched (the
+  // pair resistance on the steps without tallies: the contacts and the lubricated
+  // pairs of a block of spheres, each in a loop the compiler vectorises); keyword kernel
+  enum class Kernel { Batched, Scalar };
+  Kernel kernel = Kernel::Batched;
   template <class Sink> void eval(int iifrom, int iito, Sink &sink);
   template <bool TALLY, LubeCLM::ResistanceSet LAW, class Sink>
   void eval_pairs(int iifrom, int iito, Sink &sink);
+  template <class Sink> void eval_batched(int iifrom, int iito, Sink &sink);
+  template <class Sink>
+  static void flush_batches(struct ContactBatch &cb, struct LubricationBatch &lb, int nc, int nl,
+                            LubeCLM::FrictionRule rule, LubeCLM::HistoryMode mode, double step,
+                            double drag, int nlocal, int newton_pair, Sink &sink);
+  // what the per-pair functions of the loops need to know of the step
+  struct LoopContext {
+    int nlocal, newton_pair;
+    double step;                     // the spring integrates over it
+    LubeCLM::FrictionRule rule;
+    LubeCLM::HistoryMode mode;
+    bool split_virial, energy;       // tallies asked for (scalar loop only)
+  };
+  // the contact of a touching pair (its spring, friction and virial parts): the
+  // force on i (on j: minus it), the torques; returns the elastic energy
+  template <class Sink>
+  LUBECLM_ALWAYS_INLINE double contact(const LoopContext &ctx, int i, int j, int itype, int jtype,
+                                       const LubeCLM::Separation &sep, double radi, double radj,
+                                       const double vij[3], const double wi[3],
+                                       const double wj[3], const PairGeometry &g, double *shear,
+                                       Sink &sink, double fi[3], double ti[3], double tj[3]) const;
 
  public:
   // used by the sinks of eval(): a tally of one part of the virial, and

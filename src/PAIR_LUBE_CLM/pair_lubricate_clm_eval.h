@@ -22,7 +22,10 @@
 #include "pair_lubricate_clm.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -113,6 +116,40 @@ PairLubricateCLM::lubrication(const LubeCLM::Separation &sep, double radi, doubl
 }
 
 /* ----------------------------------------------------------------------
+   the contact of a touching pair in the scalar loop, with its tallies
+------------------------------------------------------------------------- */
+
+template <class Sink>
+LUBECLM_ALWAYS_INLINE double
+PairLubricateCLM::contact(const LoopContext &ctx, int i, int j, int itype, int jtype,
+                          const LubeCLM::Separation &sep, double radi, double radj,
+                          const double vij[3], const double wi[3], const double wj[3],
+                          const PairGeometry &g, double *shear, Sink &sink, double fi[3],
+                          double ti[3], double tj[3]) const
+{
+  const double radsum = radi + radj, r = sep.r;
+  if (radsum - r > g.overlap_warn) sink.deep_overlap = true;
+  const LubeCLM::ContactCoeffs cc = contact_coeffs(itype, jtype);
+  const LubeCLM::ContactPair cp =
+      LubeCLM::contact_pair(cc, ctx.rule, sep, radi, radj, vij, wi, wj, ctx.step, shear, ctx.mode);
+  for (int k = 0; k < 3; k++) {
+    fi[k] = cp.fi[k];
+    ti[k] = cp.ti[k];
+    tj[k] = cp.tj[k];
+  }
+  if (ctx.split_virial) {
+    const double *del = sep.del;
+    const double fnormal[3] = {del[0] * cp.c.fn_over_r, del[1] * cp.c.fn_over_r,
+                               del[2] * cp.c.fn_over_r};
+    sink.part(CONTACT_NORMAL, i, j, ctx.nlocal, ctx.newton_pair, fnormal, del);
+    sink.part(CONTACT_TANGENTIAL, i, j, ctx.nlocal, ctx.newton_pair, cp.c.ft, del);
+  }
+  if (!ctx.energy) return 0.0;
+  const double delta = radsum - r;
+  return 0.5 * cc.kn * delta * delta + 0.5 * cc.kt * LubeCLM::dot3(shear, shear);
+}
+
+/* ----------------------------------------------------------------------
    the pair loop; the tallies (energy, virial and its split) are compiled
    in only for the steps that ask for them
 ------------------------------------------------------------------------- */
@@ -122,8 +159,9 @@ template <class Sink> void PairLubricateCLM::eval(int iifrom, int iito, Sink &si
   using LubeCLM::ResistanceSet;
   switch (resistance_set) {
     case ResistanceSet::JeffreyOnishi:
-      return evflag ? eval_pairs<true, ResistanceSet::JeffreyOnishi>(iifrom, iito, sink)
-                    : eval_pairs<false, ResistanceSet::JeffreyOnishi>(iifrom, iito, sink);
+      if (evflag) return eval_pairs<true, ResistanceSet::JeffreyOnishi>(iifrom, iito, sink);
+      if (kernel == Kernel::Batched) return eval_batched(iifrom, iito, sink);
+      return eval_pairs<false, ResistanceSet::JeffreyOnishi>(iifrom, iito, sink);
     case ResistanceSet::Seed:
       return evflag ? eval_pairs<true, ResistanceSet::Seed>(iifrom, iito, sink)
                     : eval_pairs<false, ResistanceSet::Seed>(iifrom, iito, sink);
@@ -136,9 +174,6 @@ template <class Sink> void PairLubricateCLM::eval(int iifrom, int iito, Sink &si
 template <bool TALLY, LubeCLM::ResistanceSet LAW, class Sink>
 void PairLubricateCLM::eval_pairs(int iifrom, int iito, Sink &sink)
 {
-  // the spring advances only on real steps, not while setup evaluates forces
-  const auto mode = update->setupflag ? LubeCLM::HistoryMode::Hold : LubeCLM::HistoryMode::Advance;
-
   const PackedAtom *atoms = packed.data();
   // LAMMPS stores per-atom vectors contiguously: one load per partner, not two
   const Triple *omega = reinterpret_cast<const Triple *>(atom->omega[0]);
@@ -146,11 +181,16 @@ void PairLubricateCLM::eval_pairs(int iifrom, int iito, Sink &sink)
   const int newton_pair = force->newton_pair;
   const bool lubricated = eta > 0.0;
   constexpr bool symmetric = LAW != LubeCLM::ResistanceSet::StockPoly;
-  const bool split_virial = TALLY && vflag_either;
-  const bool energy = TALLY && eflag_either;
+  // the spring advances only on real steps, not while setup evaluates forces
+  const LoopContext ctx{nlocal,
+                        newton_pair,
+                        dt,
+                        friction_rule,
+                        update->setupflag ? LubeCLM::HistoryMode::Hold
+                                          : LubeCLM::HistoryMode::Advance,
+                        TALLY && vflag_either,
+                        TALLY && eflag_either};
   const double drag = drag_factor(), spin = spin_factor();
-  const double step = dt;
-  const LubeCLM::FrictionRule rule = friction_rule;
 
   int *ilist = list->ilist;
   int *numneigh = list->numneigh;
@@ -212,6 +252,7 @@ void PairLubricateCLM::eval_pairs(int iifrom, int iito, Sink &sink)
       sep.rinv = 1.0 / sep.r;
       const double r = sep.r, rinv = sep.rinv;
       const double vij[3] = {vi[0] - aj.v[0], vi[1] - aj.v[1], vi[2] - aj.v[2]};
+      const double wj[3] = {omega[j].x, omega[j].y, omega[j].z};
 
       double fi[3] = {0.0, 0.0, 0.0};     // force on i
       double fj[3] = {0.0, 0.0, 0.0};     // force on j
@@ -221,46 +262,13 @@ void PairLubricateCLM::eval_pairs(int iifrom, int iito, Sink &sink)
 
       if (in_contact) {
         touch[jj] = 1;
-        double *shear = &allshear[3 * jj];
-        if (radsum - r > g.overlap_warn) sink.deep_overlap = true;
-        // relative velocity of the surfaces at the contact point
         sep.rsqinv = 1.0 / rsq;
-        const double rsqinv = sep.rsqinv;
-        const double vnnr = LubeCLM::dot3(vij, del);
-        const double vt[3] = {vij[0] - del[0] * vnnr * rsqinv, vij[1] - del[1] * vnnr * rsqinv,
-                              vij[2] - del[2] * vnnr * rsqinv};
-        const double wr[3] = {(radi * wi[0] + radj * omega[j].x) * rinv,
-                              (radi * wi[1] + radj * omega[j].y) * rinv,
-                              (radi * wi[2] + radj * omega[j].z) * rinv};
-        const double vtr[3] = {vt[0] - (del[2] * wr[1] - del[1] * wr[2]),
-                               vt[1] - (del[0] * wr[2] - del[2] * wr[0]),
-                               vt[2] - (del[1] * wr[0] - del[0] * wr[1])};
-        const LubeCLM::ContactCoeffs cc = contact_coeffs(itype, jtype);
-        const LubeCLM::ContactForce c =
-            LubeCLM::contact_force(cc, rule, sep, radsum, vtr, step, shear, mode);
-        for (int k = 0; k < 3; k++) {
-          fi[k] = del[k] * c.fn_over_r + c.ft[k];
-          fj[k] = -fi[k];
-        }
-        if (split_virial) {
-          const double fnormal[3] = {del[0] * c.fn_over_r, del[1] * c.fn_over_r, del[2] * c.fn_over_r};
-          sink.part(CONTACT_NORMAL, i, j, nlocal, newton_pair, fnormal, del);
-          sink.part(CONTACT_TANGENTIAL, i, j, nlocal, newton_pair, c.ft, del);
-        }
-        double tor[3];
-        LubeCLM::cross3(del, c.ft, tor);
-        for (int k = 0; k < 3; k++) {
-          ti[k] = -radi * (rinv * tor[k]);
-          tj[k] = -radj * (rinv * tor[k]);
-        }
-        if (energy) {
-          const double delta = radsum - r;
-          evdwl = 0.5 * cc.kn * delta * delta + 0.5 * cc.kt * LubeCLM::dot3(shear, shear);
-        }
+        evdwl = contact(ctx, i, j, itype, jtype, sep, radi, radj, vij, wi, wj, g,
+                        &allshear[3 * jj], sink, fi, ti, tj);
+        for (int k = 0; k < 3; k++) fj[k] = -fi[k];
       }
 
       if (lubricated && r - radsum < g.hmax) {
-        const double wj[3] = {omega[j].x, omega[j].y, omega[j].z};
         const PairLubrication lp = lubrication<LAW>(sep, radi, radj, g, vij, wi, wj, drag, spin);
         const LubeCLM::LubricationForces &l = lp.forces;
         if (sink.squeeze) {
@@ -274,7 +282,7 @@ void PairLubricateCLM::eval_pairs(int iifrom, int iito, Sink &sink)
           ti[k] += l.ti[k];
           tj[k] += l.tj[k];
         }
-        if (split_virial) {
+        if (ctx.split_virial) {
           const double fpair[3] = {0.5 * (l.fi[0] - l.fj[0]), 0.5 * (l.fi[1] - l.fj[1]),
                                    0.5 * (l.fi[2] - l.fj[2])};
           sink.part(FLUID, i, j, nlocal, newton_pair, fpair, del);
@@ -298,6 +306,333 @@ void PairLubricateCLM::eval_pairs(int iifrom, int iito, Sink &sink)
     }
     sink.add(i, fsum, tsum);
   }
+}
+
+/* ----------------------------------------------------------------------
+   the batched loop of the pair resistance (no tallies), over blocks of
+   spheres i:
+   1. their partners in turn, sorted: a contact goes into the contact batch (its
+      spring copied in), every lubricated pair (contacts included) into the
+      lubrication batch; an opened contact forgets its spring; a full batch is
+      flushed (2. and 3.);
+   2. each batch in loops without branches that the compiler vectorises, with
+      the same inline laws as the scalar loop: contact_pair() on the contacts,
+      resistance_shared_gap() and pair_forces_jo() on the lubricated pairs
+      (ln(1/xi) in a loop of its own, through libmvec's SIMD log);
+   3. the springs written back, and the forces, torques and squeeze of both
+      spheres added to their atoms.
+   A lubricated pair whose radii are not tabulated (radii varying within a
+   type) is done in step 1 by the scalar law.
+------------------------------------------------------------------------- */
+
+// the pairs of a batch as arrays of their inputs and results, coefficients
+// included: the compiler vectorises a loop over them without gathers (fixed
+// size: the loops address them without loading pointers)
+constexpr int BATCH_PAIRS = 128;
+
+struct ContactBatch {
+  int i[BATCH_PAIRS], j[BATCH_PAIRS];    // the spheres
+  double *shear[BATCH_PAIRS];            // the stored spring
+  double dx[BATCH_PAIRS], dy[BATCH_PAIRS], dz[BATCH_PAIRS], r[BATCH_PAIRS];
+  double vx[BATCH_PAIRS], vy[BATCH_PAIRS], vz[BATCH_PAIRS];
+  double wix[BATCH_PAIRS], wiy[BATCH_PAIRS], wiz[BATCH_PAIRS];
+  double wjx[BATCH_PAIRS], wjy[BATCH_PAIRS], wjz[BATCH_PAIRS];
+  double radi[BATCH_PAIRS], radj[BATCH_PAIRS];
+  double s0[BATCH_PAIRS], s1[BATCH_PAIRS], s2[BATCH_PAIRS];    // the spring, copied
+  double kn[BATCH_PAIRS], kt[BATCH_PAIRS], mu[BATCH_PAIRS], fcl[BATCH_PAIRS];
+  double fx[BATCH_PAIRS], fy[BATCH_PAIRS], fz[BATCH_PAIRS];
+  double tix[BATCH_PAIRS], tiy[BATCH_PAIRS], tiz[BATCH_PAIRS];
+  double tjx[BATCH_PAIRS], tjy[BATCH_PAIRS], tjz[BATCH_PAIRS];
+};
+
+struct LubricationBatch {
+  int i[BATCH_PAIRS], j[BATCH_PAIRS];
+  double dx[BATCH_PAIRS], dy[BATCH_PAIRS], dz[BATCH_PAIRS], rinv[BATCH_PAIRS];
+  double vx[BATCH_PAIRS], vy[BATCH_PAIRS], vz[BATCH_PAIRS];
+  double wix[BATCH_PAIRS], wiy[BATCH_PAIRS], wiz[BATCH_PAIRS];
+  double wjx[BATCH_PAIRS], wjy[BATCH_PAIRS], wjz[BATCH_PAIRS];
+  double x[BATCH_PAIRS], logx[BATCH_PAIRS];    // scaled gap xi, ln(1/xi)
+  // the pair's coefficients (those the pair resistance reads)
+  double squeeze_inv[BATCH_PAIRS], squeeze_log[BATCH_PAIRS], squeeze_xlog[BATCH_PAIRS];
+  double sliding_inv[BATCH_PAIRS], sliding_log[BATCH_PAIRS], sliding_xlog[BATCH_PAIRS];
+  double tilt_inv[BATCH_PAIRS], tilt_log[BATCH_PAIRS], tilt_xlog[BATCH_PAIRS];
+  double ai[BATCH_PAIRS], aj[BATCH_PAIRS], tilt_t[BATCH_PAIRS], kappa[BATCH_PAIRS];
+  double fx[BATCH_PAIRS], fy[BATCH_PAIRS], fz[BATCH_PAIRS];
+  double tix[BATCH_PAIRS], tiy[BATCH_PAIRS], tiz[BATCH_PAIRS];
+  double tjx[BATCH_PAIRS], tjy[BATCH_PAIRS], tjz[BATCH_PAIRS];
+  double squeeze_force[BATCH_PAIRS];
+};
+
+// 2. and 3. of eval_batched(): the batches' laws, then the springs and the spheres' shares
+template <class Sink>
+void PairLubricateCLM::flush_batches(ContactBatch &cb, LubricationBatch &lb, int nc, int nl,
+                                     LubeCLM::FrictionRule rule, LubeCLM::HistoryMode mode,
+                                     double step, double drag, int nlocal, int newton_pair,
+                                     Sink &sink)
+{
+  const bool to_squeeze = sink.squeeze != nullptr;
+  for (int k = 0; k < nc; k++) {
+    LubeCLM::Separation sep;
+    sep.del[0] = cb.dx[k];
+    sep.del[1] = cb.dy[k];
+    sep.del[2] = cb.dz[k];
+    sep.rsq = LubeCLM::dot3(sep.del, sep.del);
+    sep.r = cb.r[k];
+    sep.rinv = 1.0 / sep.r;
+    sep.rsqinv = 1.0 / sep.rsq;
+    const double vij[3] = {cb.vx[k], cb.vy[k], cb.vz[k]};
+    const double wi[3] = {cb.wix[k], cb.wiy[k], cb.wiz[k]};
+    const double wj[3] = {cb.wjx[k], cb.wjy[k], cb.wjz[k]};
+    double shear[3] = {cb.s0[k], cb.s1[k], cb.s2[k]};
+    const LubeCLM::ContactPair cp =
+        LubeCLM::contact_pair(LubeCLM::ContactCoeffs{cb.kn[k], cb.kt[k], cb.mu[k], cb.fcl[k]}, rule,
+                              sep, cb.radi[k], cb.radj[k], vij, wi, wj, step, shear, mode);
+    cb.s0[k] = shear[0];
+    cb.s1[k] = shear[1];
+    cb.s2[k] = shear[2];
+    cb.fx[k] = cp.fi[0];
+    cb.fy[k] = cp.fi[1];
+    cb.fz[k] = cp.fi[2];
+    cb.tix[k] = cp.ti[0];
+    cb.tiy[k] = cp.ti[1];
+    cb.tiz[k] = cp.ti[2];
+    cb.tjx[k] = cp.tj[0];
+    cb.tjy[k] = cp.tj[1];
+    cb.tjz[k] = cp.tj[2];
+  }
+  for (int k = 0; k < nl; k++) lb.logx[k] = -std::log(lb.x[k]);
+  for (int k = 0; k < nl; k++) {
+    LubeCLM::ResistanceCoeffs coeffs{};
+    coeffs.squeeze_i = {lb.squeeze_inv[k], lb.squeeze_log[k], lb.squeeze_xlog[k]};
+    coeffs.sliding = {lb.sliding_inv[k], lb.sliding_log[k], lb.sliding_xlog[k]};
+    coeffs.tilt = {lb.tilt_inv[k], lb.tilt_log[k], lb.tilt_xlog[k]};
+    coeffs.ai = lb.ai[k];
+    coeffs.aj = lb.aj[k];
+    coeffs.tilt_t = lb.tilt_t[k];
+    coeffs.kappa = lb.kappa[k];
+    const double x = lb.x[k];
+    const LubeCLM::Resistance res = LubeCLM::resistance_shared_gap(coeffs, x, 1.0 / x, lb.logx[k]);
+    const double rinv = lb.rinv[k];
+    const double n[3] = {lb.dx[k] * rinv, lb.dy[k] * rinv, lb.dz[k] * rinv};
+    const double vij[3] = {lb.vx[k], lb.vy[k], lb.vz[k]};
+    const double wi[3] = {lb.wix[k], lb.wiy[k], lb.wiz[k]};
+    const double wj[3] = {lb.wjx[k], lb.wjy[k], lb.wjz[k]};
+    const LubeCLM::LubricationForces f = LubeCLM::pair_forces_jo(coeffs, res, n, vij, wi, wj, drag);
+    lb.fx[k] = f.fi[0];
+    lb.fy[k] = f.fi[1];
+    lb.fz[k] = f.fi[2];
+    lb.tix[k] = f.ti[0];
+    lb.tiy[k] = f.ti[1];
+    lb.tiz[k] = f.ti[2];
+    lb.tjx[k] = f.tj[0];
+    lb.tjy[k] = f.tj[1];
+    lb.tjz[k] = f.tj[2];
+    lb.squeeze_force[k] = drag * res.squeeze_i;
+  }
+
+  // f_j = -f_i: both laws are equal and opposite
+  for (int k = 0; k < nc; k++) {
+    double *shear = cb.shear[k];
+    shear[0] = cb.s0[k];
+    shear[1] = cb.s1[k];
+    shear[2] = cb.s2[k];
+    const int j = cb.j[k];
+    const double fi[3] = {cb.fx[k], cb.fy[k], cb.fz[k]};
+    const double ti[3] = {cb.tix[k], cb.tiy[k], cb.tiz[k]};
+    sink.add(cb.i[k], fi, ti);
+    if (newton_pair || j < nlocal) {
+      const double fj[3] = {-fi[0], -fi[1], -fi[2]};
+      const double tj[3] = {cb.tjx[k], cb.tjy[k], cb.tjz[k]};
+      sink.add(j, fj, tj);
+    }
+  }
+  for (int k = 0; k < nl; k++) {
+    const int i = lb.i[k], j = lb.j[k];
+    const bool to_j = newton_pair || j < nlocal;
+    if (to_squeeze) {
+      const double n[3] = {lb.dx[k] * lb.rinv[k], lb.dy[k] * lb.rinv[k], lb.dz[k] * lb.rinv[k]};
+      sink.add_squeeze(i, lb.squeeze_force[k], n);
+      if (to_j) sink.add_squeeze(j, lb.squeeze_force[k], n);
+    }
+    const double fi[3] = {lb.fx[k], lb.fy[k], lb.fz[k]};
+    const double ti[3] = {lb.tix[k], lb.tiy[k], lb.tiz[k]};
+    sink.add(i, fi, ti);
+    if (to_j) {
+      const double fj[3] = {-fi[0], -fi[1], -fi[2]};
+      const double tj[3] = {lb.tjx[k], lb.tjy[k], lb.tjz[k]};
+      sink.add(j, fj, tj);
+    }
+  }
+}
+
+template <class Sink> void PairLubricateCLM::eval_batched(int iifrom, int iito, Sink &sink)
+{
+  using LubeCLM::ResistanceSet;
+  const PackedAtom *atoms = packed.data();
+  const Triple *omega = reinterpret_cast<const Triple *>(atom->omega[0]);
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const bool lubricated = eta > 0.0;
+  const double step = dt;
+  const LubeCLM::FrictionRule rule = friction_rule;
+  const LubeCLM::HistoryMode mode = update->setupflag ? LubeCLM::HistoryMode::Hold
+                                                      : LubeCLM::HistoryMode::Advance;
+  const double drag = drag_factor(), spin = spin_factor();
+  const bool to_squeeze = sink.squeeze != nullptr;
+  const PairGeometry *geometry = geometry_table.data();
+  const LubeCLM::ContactCoeffs *contacts = contact_table.data();
+  const int ntypes1 = atom_ntypes + 1;
+
+  int *ilist = list->ilist;
+  int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firstshear = fix_history->firstvalue;
+
+  std::unique_ptr<ContactBatch> contact_batch(new ContactBatch);
+  std::unique_ptr<LubricationBatch> lube_batch(new LubricationBatch);
+  ContactBatch &cb = *contact_batch;
+  LubricationBatch &lb = *lube_batch;
+  int nc = 0, nl = 0;
+
+  // 2. and 3.: the batches' laws, then the springs and the spheres' shares
+  auto flush = [&]() {
+    flush_batches(cb, lb, nc, nl, rule, mode, step, drag, nlocal, newton_pair, sink);
+    nc = nl = 0;
+  };
+
+  // 1. sort the partners into the batches, flushing them when full
+  for (int ii = iifrom; ii < iito; ii++) {
+    const int i = ilist[ii];
+    const int jnum = numneigh[i];
+    const PackedAtom &ai = atoms[i];
+    const int itype = ai.type;
+    const double radi = ai.radius;
+    const double xi[3] = {ai.x[0], ai.x[1], ai.x[2]};
+    const double vi[3] = {ai.v[0], ai.v[1], ai.v[2]};
+    const double wi[3] = {omega[i].x, omega[i].y, omega[i].z};
+    const double *cutsqi = cutsq[itype];
+    const int row = itype * ntypes1;
+    int *touch = firsttouch[i];
+    double *allshear = firstshear[i];
+    int *jlist = firstneigh[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const PackedAtom &aj = atoms[j];
+      const double del[3] = {xi[0] - aj.x[0], xi[1] - aj.x[1], xi[2] - aj.x[2]};
+      const double rsq = LubeCLM::dot3(del, del);
+      const double radj = aj.radius;
+      const double radsum = radi + radj;
+      const bool in_contact = rsq < radsum * radsum;
+      const int jtype = aj.type;
+      if (!in_contact) {
+        if (touch[jj]) {    // the contact opened: forget its spring
+          touch[jj] = 0;
+          double *shear = &allshear[3 * jj];
+          shear[0] = shear[1] = shear[2] = 0.0;
+        }
+        if (!lubricated || rsq >= cutsqi[jtype]) continue;
+      }
+      PairGeometry scratch;
+      const PairGeometry &g = geometry_of(itype, jtype, radi, radj, scratch);
+      const double rlub = radsum + g.hmax;
+      if (!in_contact && rsq >= rlub * rlub) continue;
+      if (rsq == 0.0)
+        error->one(FLERR, "Pair lubricate/clm: atoms {} and {} are at the same position",
+                   atom->tag[i], atom->tag[j]);
+      if (nc == BATCH_PAIRS || nl == BATCH_PAIRS) flush();
+      const double r = std::sqrt(rsq);
+      const double vij[3] = {vi[0] - aj.v[0], vi[1] - aj.v[1], vi[2] - aj.v[2]};
+      const double wj[3] = {omega[j].x, omega[j].y, omega[j].z};
+      if (in_contact) {
+        touch[jj] = 1;
+        if (radsum - r > g.overlap_warn) sink.deep_overlap = true;
+        double *shear = &allshear[3 * jj];
+        cb.i[nc] = i;
+        cb.j[nc] = j;
+        cb.shear[nc] = shear;
+        cb.dx[nc] = del[0];
+        cb.dy[nc] = del[1];
+        cb.dz[nc] = del[2];
+        cb.r[nc] = r;
+        cb.vx[nc] = vij[0];
+        cb.vy[nc] = vij[1];
+        cb.vz[nc] = vij[2];
+        cb.wix[nc] = wi[0];
+        cb.wiy[nc] = wi[1];
+        cb.wiz[nc] = wi[2];
+        cb.wjx[nc] = wj[0];
+        cb.wjy[nc] = wj[1];
+        cb.wjz[nc] = wj[2];
+        cb.radi[nc] = radi;
+        cb.radj[nc] = radj;
+        cb.s0[nc] = shear[0];
+        cb.s1[nc] = shear[1];
+        cb.s2[nc] = shear[2];
+        const LubeCLM::ContactCoeffs &cc = contacts[row + jtype];
+        cb.kn[nc] = cc.kn;
+        cb.kt[nc] = cc.kt;
+        cb.mu[nc] = cc.mu;
+        cb.fcl[nc] = cc.fcl;
+        nc++;
+      }
+      if (!lubricated || r - radsum >= g.hmax) continue;
+      if (&g == &geometry[row + jtype]) {
+        lb.i[nl] = i;
+        lb.j[nl] = j;
+        lb.dx[nl] = del[0];
+        lb.dy[nl] = del[1];
+        lb.dz[nl] = del[2];
+        lb.rinv[nl] = 1.0 / r;
+        lb.vx[nl] = vij[0];
+        lb.vy[nl] = vij[1];
+        lb.vz[nl] = vij[2];
+        lb.wix[nl] = wi[0];
+        lb.wiy[nl] = wi[1];
+        lb.wiz[nl] = wi[2];
+        lb.wjx[nl] = wj[0];
+        lb.wjy[nl] = wj[1];
+        lb.wjz[nl] = wj[2];
+        lb.x[nl] = std::max(r - radsum, g.hmin) * g.coeffs.inv_scale_i;
+        const LubeCLM::ResistanceCoeffs &coeffs = g.coeffs;
+        lb.squeeze_inv[nl] = coeffs.squeeze_i.c_inv;
+        lb.squeeze_log[nl] = coeffs.squeeze_i.c_log;
+        lb.squeeze_xlog[nl] = coeffs.squeeze_i.c_xlog;
+        lb.sliding_inv[nl] = coeffs.sliding.c_inv;
+        lb.sliding_log[nl] = coeffs.sliding.c_log;
+        lb.sliding_xlog[nl] = coeffs.sliding.c_xlog;
+        lb.tilt_inv[nl] = coeffs.tilt.c_inv;
+        lb.tilt_log[nl] = coeffs.tilt.c_log;
+        lb.tilt_xlog[nl] = coeffs.tilt.c_xlog;
+        lb.ai[nl] = coeffs.ai;
+        lb.aj[nl] = coeffs.aj;
+        lb.tilt_t[nl] = coeffs.tilt_t;
+        lb.kappa[nl] = coeffs.kappa;
+        nl++;
+      } else {
+        // radii not tabulated: the scalar law, now
+        LubeCLM::Separation sep;
+        sep.del[0] = del[0];
+        sep.del[1] = del[1];
+        sep.del[2] = del[2];
+        sep.rsq = rsq;
+        sep.r = r;
+        sep.rinv = 1.0 / r;
+        const PairLubrication lp =
+            lubrication<ResistanceSet::JeffreyOnishi>(sep, radi, radj, g, vij, wi, wj, drag, spin);
+        const bool to_j = newton_pair || j < nlocal;
+        if (to_squeeze) {
+          const double n[3] = {del[0] * sep.rinv, del[1] * sep.rinv, del[2] * sep.rinv};
+          sink.add_squeeze(i, lp.squeeze_i, n);
+          if (to_j) sink.add_squeeze(j, lp.squeeze_j, n);
+        }
+        sink.add(i, lp.forces.fi, lp.forces.ti);
+        if (to_j) sink.add(j, lp.forces.fj, lp.forces.tj);
+      }
+    }
+  }
+  flush();
 }
 
 }    // namespace LAMMPS_NS
