@@ -11,11 +11,12 @@ run with
 with the same dt, skin and neighbour settings, on 1 and 2 MPI ranks (and the /omp variant
 with 2 threads when it exists), each repeated; prints a table of the median and spread of
 Matom-step/s, the Pair share, the memory per rank, the ratio (a)/(b), and the time per unit
-strain at the main example's parameters (gdot = 0.05, dt = 1e-4).
+strain at the main example's parameters (gdot = 0.05, dt = 1e-4); then the kernel's targets
+(README "Speed") with their status.
 
     bench/run_bench.py [--sizes 1000 5000 20000 100000] [--phis 0.55 0.58] [--repeats 3]
                        [--steps 2000] [--skin 0.1] [--lmp build/lmp] [--plugin build/lubricateclmplugin.so]
-                       [--styles stock clm clm/omp [clm/seed]] [--csv bench/results.csv]
+                       [--styles stock clm clm/omp [clm/seed] [clm/implicit]] [--csv bench/results.csv]
 
 Packings are made once by examples/shear/in.packing and cached in bench/work/.
 """
@@ -73,7 +74,7 @@ def packing(args, n, phi):
 
 def pair_lines(style):
     """(commands before the box, pair commands) of a style"""
-    if style in ("clm", "clm/omp", "clm/seed"):
+    if style in ("clm", "clm/omp", "clm/seed", "clm/implicit"):
         name = "lubricate/clm/omp" if style == "clm/omp" else "lubricate/clm"
         # clm/seed: the paper's typeset law (the default before the pair resistance with
         # rotation), to measure what the rotational terms cost
@@ -106,7 +107,8 @@ def bench_script(args, data, style, steps):
                  f"read_data {data}\n" + pair +
                  f"neighbor {args.skin} bin\nneigh_modify delay 0 every 1 check yes\n"
                  f"velocity all ramp vx 0.0 $({GDOT}*ly) y 0.0 $(ly) sum no\n"
-                 f"fix integrate all nve/sphere\nfix shear all deform 1 xy erate {GDOT} remap v\n"
+                 f"fix integrate all {'nve/sphere/clm' if style == 'clm/implicit' else 'nve/sphere'}\n"
+                 f"fix shear all deform 1 xy erate {GDOT} remap v\n"
                  f"timestep {DT}\nthermo 1000\nrun {args.warmup} post no\nrun {steps}\n")
     return script
 
@@ -131,7 +133,8 @@ def main():
     p.add_argument("--warmup", type=int, default=100)
     p.add_argument("--skin", type=float, default=SKIN, help="neighbour skin (both styles)")
     p.add_argument("--styles", nargs="+", default=["stock", "clm", "clm/omp"],
-                   help="stock, clm, clm/omp, clm/seed (the typeset law)")
+                   help="stock, clm, clm/omp, clm/seed (the typeset law), clm/implicit "
+                        "(fix nve/sphere/clm instead of nve/sphere)")
     p.add_argument("--lmp", default=os.path.join(TOP, "build", "lmp"))
     p.add_argument("--plugin", default=os.path.join(TOP, "build", "lubricateclmplugin.so"))
     p.add_argument("--csv", default=os.path.join(HERE, "results.csv"))
@@ -139,6 +142,7 @@ def main():
     args.lmp, args.plugin = os.path.abspath(args.lmp), os.path.abspath(args.plugin)
 
     rows = []
+    speeds = {}    # (N, phi, style, ranks) -> median Matom-step/s, for the targets
     header = ("N", "phi", "style", "ranks", "threads", "Matom-step/s", "spread", "Pair %",
               "MB/rank", "ratio clm/stock", "hours/strain")
     print("| " + " | ".join(header) + " |")
@@ -161,6 +165,7 @@ def main():
                     pair = statistics.median(s[1] for s in samples)
                     mem = statistics.median(s[2] for s in samples)
                     results[(style, ranks)] = speed
+                    speeds[(n, phi, style, ranks)] = speed
                     base = results.get(("stock", ranks))
                     ratio = speed / base if base and style != "stock" else float("nan")
                     hours = n / (speed * 1e6) / (GDOT * DT) / 3600.0
@@ -179,6 +184,37 @@ def main():
         w.writerow(header)
         w.writerows(rows)
     print(f"\nwrote {args.csv}")
+    print_targets(speeds)
+
+
+# the targets of the kernel (README "Speed"): (what, measured value or None, bar)
+def targets(speeds):
+    def get(n, phi, style, ranks):
+        return speeds.get((n, phi, style, ranks))
+
+    def ratio(a, b):
+        return a / b if a is not None and b else None
+
+    out = []
+    clm1 = get(5000, 0.55, "clm", 1)
+    out.append(("N = 5000, phi = 0.55, 1 rank: clm / stock", ratio(clm1, get(5000, 0.55, "stock", 1)), 8.0))
+    out.append(("N = 5000, phi = 0.55, 1 rank: clm Matom-step/s", clm1, 8.0))
+    for phi in (0.55, 0.58):
+        out.append((f"N = 1e5 / N = 5000 throughput, phi = {phi}, 1 rank",
+                    ratio(get(100000, phi, "clm", 1), get(5000, phi, "clm", 1)), 0.8))
+    out.append(("N = 5000, phi = 0.55: /omp 2 threads / 1 thread",
+                ratio(get(5000, 0.55, "clm/omp", 1), clm1), 1.7))
+    out.append(("N = 5000, phi = 0.55: 2 ranks / 1 rank", ratio(get(5000, 0.55, "clm", 2), clm1), 1.8))
+    return out
+
+
+def print_targets(speeds):
+    print("\n| target | bar | measured | status |\n|---|---|---|---|")
+    for what, value, bar in targets(speeds):
+        if value is None:
+            print(f"| {what} | >= {bar:g} | not run | - |")
+        else:
+            print(f"| {what} | >= {bar:g} | {value:.2f} | {'met' if value >= bar else 'missed'} |")
 
 
 if __name__ == "__main__":

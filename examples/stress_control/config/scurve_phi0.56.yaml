@@ -10,6 +10,7 @@ phi: 0.56
 seeds: [1, 2, 3]
 kn: 1.0e5
 min_strain: 10
+dt: 2.0e-4                 # fix nve/sphere/clm: both limits unchanged from explicit 2e-5 (bench/timestep_scan.py)
 strain: 30                 # caps the steps: strain 30 at rate0 = 0.05
 stress:                    # etar0: expected eta_r, sets F_CL so that gdot ~ rate0 (St ~ 0.05)
   - {value: 0.03, etar0: 25}

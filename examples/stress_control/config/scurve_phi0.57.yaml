@@ -11,15 +11,18 @@ phi: 0.57
 seeds: [1, 2, 3]
 kn: 1.0e5
 min_strain: 10
+dt: 2.0e-4                 # fix nve/sphere/clm: both limits unchanged from explicit 2e-5 (bench/timestep_scan.py)
 strain: 30                 # caps the steps: strain 30 at rate0 = 0.05
+# 10 and 30: eta_r of the first N = 1000 runs (4200 and 5000-16000 over strain 0.5-2.3 at
+# the old guesses 1800 and 2000, whose gdot then fell to 0.4x and 0.15x rate0: 5x the steps)
 stress:                    # etar0: expected eta_r, sets F_CL so that gdot ~ rate0 (St ~ 0.05)
   - {value: 0.03, etar0: 29}
   - {value: 0.1, etar0: 30}
   - {value: 0.3, etar0: 85}
   - {value: 1, etar0: 280}
   - {value: 3, etar0: 830}
-  - {value: 10, etar0: 1800}
-  - {value: 30, etar0: 2000}
+  - {value: 10, etar0: 4200}
+  - {value: 30, etar0: 13000}
 rate: []
 ranks: 1
 flowcurve: ../flowcurve/results_fit.csv

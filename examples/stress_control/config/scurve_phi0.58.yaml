@@ -10,15 +10,17 @@ phi: 0.58
 seeds: [1, 2, 3]
 kn: 1.0e5
 min_strain: 10
+dt: 2.0e-4                 # fix nve/sphere/clm: both limits unchanged from explicit 2e-5 (bench/timestep_scan.py)
 strain: 30                 # caps the steps: strain 30 at rate0 = 0.05
+# 3-30: guesses above the phi = 0.57 values (0.58 is at the frictional jamming point)
 stress:                    # etar0: expected eta_r, sets F_CL so that gdot ~ rate0 (St ~ 0.05)
   - {value: 0.03, etar0: 33}
   - {value: 0.1, etar0: 40}
   - {value: 0.3, etar0: 110}
   - {value: 1, etar0: 370}
-  - {value: 3, etar0: 1100}
-  - {value: 10, etar0: 3700}
-  - {value: 30, etar0: 6000}
+  - {value: 3, etar0: 3000}
+  - {value: 10, etar0: 20000}
+  - {value: 30, etar0: 60000}
 rate: []
 ranks: 1
 flowcurve: ../flowcurve/results_fit.csv
