@@ -169,6 +169,16 @@ class PairLubricateCLM : public Pair {
   static void flush_batches(struct ContactBatch &cb, struct LubricationBatch &lb, int nc, int nl,
                             LubeCLM::FrictionRule rule, LubeCLM::HistoryMode mode, double step,
                             double drag, int nlocal, int newton_pair, Sink &sink);
+  // a partner within reach of a sphere: separation and pair geometry
+  struct Partner {
+    LubeCLM::Separation sep;    // del, rsq, r, 1/r (1/rsq: contacts only)
+    double radj, radsum;
+    bool in_contact;
+    const PairGeometry *g;
+  };
+  LUBECLM_ALWAYS_INLINE bool reach(const PackedAtom &ai, const double *cutsqi, int i, int j,
+                                   const PackedAtom &aj, int &touch, double *shear,
+                                   bool lubricated, PairGeometry &scratch, Partner &p) const;
   // what the per-pair functions of the loops need to know of the step
   struct LoopContext {
     int nlocal, newton_pair;

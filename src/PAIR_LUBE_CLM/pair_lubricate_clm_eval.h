@@ -150,6 +150,44 @@ PairLubricateCLM::contact(const LoopContext &ctx, int i, int j, int itype, int j
 }
 
 /* ----------------------------------------------------------------------
+   whether partner j of sphere i is one the laws act on (in contact, or within
+   the lubrication cut-off), and its separation and pair geometry if so; an
+   opened contact forgets its spring on the way
+------------------------------------------------------------------------- */
+
+LUBECLM_ALWAYS_INLINE bool PairLubricateCLM::reach(const PackedAtom &ai, const double *cutsqi,
+                                                   int i, int j, const PackedAtom &aj,
+                                                   int &touch, double *shear, bool lubricated,
+                                                   PairGeometry &scratch, Partner &p) const
+{
+  double *del = p.sep.del;
+  for (int k = 0; k < 3; k++) del[k] = ai.x[k] - aj.x[k];
+  const double rsq = LubeCLM::dot3(del, del);
+  p.radj = aj.radius;
+  p.radsum = ai.radius + aj.radius;
+  p.in_contact = rsq < p.radsum * p.radsum;
+  if (!p.in_contact) {
+    if (touch) {    // the contact opened: forget its spring
+      touch = 0;
+      shear[0] = shear[1] = shear[2] = 0.0;
+    }
+    // beyond the cut-off of the largest radii of the two types: done
+    if (!lubricated || rsq >= cutsqi[aj.type]) return false;
+  }
+  p.g = &geometry_of(ai.type, aj.type, ai.radius, aj.radius, scratch);
+  const double rlub = p.radsum + p.g->hmax;
+  if (!p.in_contact && rsq >= rlub * rlub) return false;
+  if (rsq == 0.0)
+    error->one(FLERR, "Pair lubricate/clm: atoms {} and {} are at the same position",
+               atom->tag[i], atom->tag[j]);
+  // 1/rsq is needed (and computed) only for contacts
+  p.sep.rsq = rsq;
+  p.sep.r = std::sqrt(rsq);
+  p.sep.rinv = 1.0 / p.sep.r;
+  return true;
+}
+
+/* ----------------------------------------------------------------------
    the pair loop; the tallies (energy, virial and its split) are compiled
    in only for the steps that ask for them
 ------------------------------------------------------------------------- */
@@ -203,7 +241,6 @@ void PairLubricateCLM::eval_pairs(int iifrom, int iito, Sink &sink)
     const PackedAtom &ai = atoms[i];
     const int itype = ai.type;
     const double radi = ai.radius;
-    const double xi[3] = {ai.x[0], ai.x[1], ai.x[2]};
     const double vi[3] = {ai.v[0], ai.v[1], ai.v[2]};
     const double wi[3] = {omega[i].x, omega[i].y, omega[i].z};
     const double *cutsqi = cutsq[itype];
@@ -217,39 +254,16 @@ void PairLubricateCLM::eval_pairs(int iifrom, int iito, Sink &sink)
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const PackedAtom &aj = atoms[j];
-      const double del[3] = {xi[0] - aj.x[0], xi[1] - aj.x[1], xi[2] - aj.x[2]};
-      const double rsq = LubeCLM::dot3(del, del);
-      const double radj = aj.radius;
-      const double radsum = radi + radj;
-      const bool in_contact = rsq < radsum * radsum;
-      const int jtype = aj.type;
-
-      if (!in_contact) {
-        if (touch[jj]) {    // the contact opened: forget its spring
-          touch[jj] = 0;
-          double *shear = &allshear[3 * jj];
-          shear[0] = shear[1] = shear[2] = 0.0;
-        }
-        // beyond the cut-off of the largest radii of the two types: done
-        if (!lubricated || rsq >= cutsqi[jtype]) continue;
-      }
       PairGeometry scratch;
-      const PairGeometry &g = geometry_of(itype, jtype, radi, radj, scratch);
-      const double rlub = radsum + g.hmax;
-      if (!in_contact && rsq >= rlub * rlub) continue;
-      if (rsq == 0.0)
-        error->one(FLERR, "Pair lubricate/clm: atoms {} and {} are at the same position",
-                   atom->tag[i], atom->tag[j]);
-
-      // built by hand rather than by separation(): rsq is known, and 1/rsq is
-      // needed (and computed) only for contacts
-      LubeCLM::Separation sep;
-      sep.del[0] = del[0];
-      sep.del[1] = del[1];
-      sep.del[2] = del[2];
-      sep.rsq = rsq;
-      sep.r = std::sqrt(rsq);
-      sep.rinv = 1.0 / sep.r;
+      Partner p;
+      if (!reach(ai, cutsqi, i, j, aj, touch[jj], &allshear[3 * jj], lubricated, scratch, p))
+        continue;
+      const PairGeometry &g = *p.g;
+      const double radj = p.radj, radsum = p.radsum;
+      const bool in_contact = p.in_contact;
+      const int jtype = aj.type;
+      LubeCLM::Separation &sep = p.sep;
+      const double *del = sep.del;
       const double r = sep.r, rinv = sep.rinv;
       const double vij[3] = {vi[0] - aj.v[0], vi[1] - aj.v[1], vi[2] - aj.v[2]};
       const double wj[3] = {omega[j].x, omega[j].y, omega[j].z};
@@ -262,7 +276,7 @@ void PairLubricateCLM::eval_pairs(int iifrom, int iito, Sink &sink)
 
       if (in_contact) {
         touch[jj] = 1;
-        sep.rsqinv = 1.0 / rsq;
+        sep.rsqinv = 1.0 / sep.rsq;
         evdwl = contact(ctx, i, j, itype, jtype, sep, radi, radj, vij, wi, wj, g,
                         &allshear[3 * jj], sink, fi, ti, tj);
         for (int k = 0; k < 3; k++) fj[k] = -fi[k];
@@ -508,7 +522,6 @@ template <class Sink> void PairLubricateCLM::eval_batched(int iifrom, int iito, 
     const PackedAtom &ai = atoms[i];
     const int itype = ai.type;
     const double radi = ai.radius;
-    const double xi[3] = {ai.x[0], ai.x[1], ai.x[2]};
     const double vi[3] = {ai.v[0], ai.v[1], ai.v[2]};
     const double wi[3] = {omega[i].x, omega[i].y, omega[i].z};
     const double *cutsqi = cutsq[itype];
@@ -520,29 +533,17 @@ template <class Sink> void PairLubricateCLM::eval_batched(int iifrom, int iito, 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const PackedAtom &aj = atoms[j];
-      const double del[3] = {xi[0] - aj.x[0], xi[1] - aj.x[1], xi[2] - aj.x[2]};
-      const double rsq = LubeCLM::dot3(del, del);
-      const double radj = aj.radius;
-      const double radsum = radi + radj;
-      const bool in_contact = rsq < radsum * radsum;
-      const int jtype = aj.type;
-      if (!in_contact) {
-        if (touch[jj]) {    // the contact opened: forget its spring
-          touch[jj] = 0;
-          double *shear = &allshear[3 * jj];
-          shear[0] = shear[1] = shear[2] = 0.0;
-        }
-        if (!lubricated || rsq >= cutsqi[jtype]) continue;
-      }
       PairGeometry scratch;
-      const PairGeometry &g = geometry_of(itype, jtype, radi, radj, scratch);
-      const double rlub = radsum + g.hmax;
-      if (!in_contact && rsq >= rlub * rlub) continue;
-      if (rsq == 0.0)
-        error->one(FLERR, "Pair lubricate/clm: atoms {} and {} are at the same position",
-                   atom->tag[i], atom->tag[j]);
+      Partner p;
+      if (!reach(ai, cutsqi, i, j, aj, touch[jj], &allshear[3 * jj], lubricated, scratch, p))
+        continue;
+      const PairGeometry &g = *p.g;
+      const double radj = p.radj, radsum = p.radsum;
+      const bool in_contact = p.in_contact;
+      const int jtype = aj.type;
+      const double *del = p.sep.del;
       if (nc == BATCH_PAIRS || nl == BATCH_PAIRS) flush();
-      const double r = std::sqrt(rsq);
+      const double r = p.sep.r;
       const double vij[3] = {vi[0] - aj.v[0], vi[1] - aj.v[1], vi[2] - aj.v[2]};
       const double wj[3] = {omega[j].x, omega[j].y, omega[j].z};
       if (in_contact) {
@@ -584,7 +585,7 @@ template <class Sink> void PairLubricateCLM::eval_batched(int iifrom, int iito, 
         lb.dx[nl] = del[0];
         lb.dy[nl] = del[1];
         lb.dz[nl] = del[2];
-        lb.rinv[nl] = 1.0 / r;
+        lb.rinv[nl] = p.sep.rinv;
         lb.vx[nl] = vij[0];
         lb.vy[nl] = vij[1];
         lb.vz[nl] = vij[2];
@@ -612,13 +613,7 @@ template <class Sink> void PairLubricateCLM::eval_batched(int iifrom, int iito, 
         nl++;
       } else {
         // radii not tabulated: the scalar law, now
-        LubeCLM::Separation sep;
-        sep.del[0] = del[0];
-        sep.del[1] = del[1];
-        sep.del[2] = del[2];
-        sep.rsq = rsq;
-        sep.r = r;
-        sep.rinv = 1.0 / r;
+        const LubeCLM::Separation &sep = p.sep;
         const PairLubrication lp =
             lubrication<ResistanceSet::JeffreyOnishi>(sep, radi, radj, g, vij, wi, wj, drag, spin);
         const bool to_j = newton_pair || j < nlocal;
