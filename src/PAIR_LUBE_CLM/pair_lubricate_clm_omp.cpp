@@ -8,8 +8,10 @@
 #include "omp_compat.h"
 #include "pair_lubricate_clm_eval.h"
 
+#include "atom.h"
 #include "comm.h"
 #include "fix_omp.h"
+#include "memory.h"
 #include "suffix.h"
 #include "thr_data.h"
 #include "timer.h"
@@ -22,9 +24,10 @@ using namespace LAMMPS_NS;
 static constexpr int NPART_VALUES = PairLubricateCLM::NVIRIAL * PairLubricateCLM::NPARTS;
 
 /* ----------------------------------------------------------------------
-   forces and torques into the thread's arrays (ThrOMP reduces them);
-   the global virial parts into the thread's row, the per-atom parts
-   (shared between threads) with atomic adds
+   forces and torques into the thread's arrays (ThrOMP reduces them), the
+   self squeeze into the thread's own array (reduced below); the global
+   virial parts into the thread's row, the per-atom parts (shared between
+   threads, on tally steps only) with atomic adds
 ------------------------------------------------------------------------- */
 
 struct PairLubricateCLMOMP::ThreadSink : ForceTorqueSink {
@@ -37,19 +40,6 @@ struct PairLubricateCLMOMP::ThreadSink : ForceTorqueSink {
   {
     pair->ev_tally_xyz_thr(pair, i, j, nlocal, newton_pair, evdwl, 0.0, fp[0], fp[1], fp[2], del[0],
                            del[1], del[2], thr);
-  }
-  // the self resistance is shared between threads, like the per-atom virial parts
-  void add_squeeze(int i, double c, const double n[3])
-  {
-    double v[6];
-    squeeze_tensor(c, n, v);
-    double *s = squeeze[i];
-    for (int k = 0; k < 6; k++) {
-#if defined(_OPENMP)
-#pragma omp atomic
-#endif
-      s[k] += v[k];
-    }
   }
   void part(VirialPart p, int i, int j, int nlocal, int newton_pair, const double fp[3],
             const double del[3])
@@ -82,10 +72,26 @@ struct PairLubricateCLMOMP::ThreadSink : ForceTorqueSink {
 /* ---------------------------------------------------------------------- */
 
 PairLubricateCLMOMP::PairLubricateCLMOMP(LAMMPS *lmp) :
-    PairLubricateCLM(lmp), ThrOMP(lmp, THR_PAIR)
+    PairLubricateCLM(lmp), ThrOMP(lmp, THR_PAIR), nmax_thread_squeeze(0)
 {
   suffix_flag |= Suffix::OMP;
   respa_enable = 0;
+}
+
+PairLubricateCLMOMP::~PairLubricateCLMOMP()
+{
+  for (double **&a : thread_squeeze) memory->destroy(a);
+}
+
+void PairLubricateCLMOMP::reserve_thread_squeeze(int nthreads)
+{
+  if (atom->nmax > nmax_thread_squeeze || static_cast<int>(thread_squeeze.size()) != nthreads) {
+    for (double **&a : thread_squeeze) memory->destroy(a);
+    nmax_thread_squeeze = atom->nmax;
+    thread_squeeze.assign(nthreads, nullptr);
+    for (double **&a : thread_squeeze)
+      memory->create(a, nmax_thread_squeeze, 6, "pair:thread_squeeze");
+  }
 }
 
 void PairLubricateCLMOMP::compute(int eflag, int vflag)
@@ -94,6 +100,8 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
   clear_virial_parts();
   clear_self_squeeze();
   reserve_packed();
+  const bool squeeze_sums = squeeze_wanted;
+  if (squeeze_sums) reserve_thread_squeeze(comm->nthreads);
 
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = comm->nthreads;
@@ -122,13 +130,29 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
 
     ThreadSink sink;
     sink.set_arrays(thr->get_f(), thr->get_torque());
-    sink.squeeze = squeeze_wanted ? squeeze_self : nullptr;
+    double **mine = squeeze_sums ? thread_squeeze[tid] : nullptr;
+    if (mine)
+      for (int i = 0; i < nall; i++)
+        for (int k = 0; k < 6; k++) mine[i][k] = 0.0;
+    sink.squeeze = mine;
     sink.pair = this;
     sink.thr = thr;
     sink.parts = all_parts + tid * NPART_VALUES;
     eval(ifrom, ito, sink);
     all_deep[tid] = sink.deep_overlap ? 1 : 0;
 
+    if (squeeze_sums) {
+      // every thread's sums in: each thread adds up its own range of atoms
+#if defined(_OPENMP)
+#pragma omp barrier
+#endif
+      const int from = std::min(nall, tid * chunk), to = std::min(nall, (tid + 1) * chunk);
+      for (int t = 0; t < nthreads; t++) {
+        double **theirs = thread_squeeze[t];
+        for (int i = from; i < to; i++)
+          for (int k = 0; k < 6; k++) squeeze_self[i][k] += theirs[i][k];
+      }
+    }
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);
   }
@@ -145,5 +169,6 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
 
 double PairLubricateCLMOMP::memory_usage()
 {
-  return PairLubricateCLM::memory_usage() + memory_usage_thr();
+  return PairLubricateCLM::memory_usage() + memory_usage_thr() +
+      static_cast<double>(thread_squeeze.size()) * nmax_thread_squeeze * 6 * sizeof(double);
 }

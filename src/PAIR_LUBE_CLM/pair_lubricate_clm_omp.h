@@ -12,16 +12,26 @@
 #include "pair_lubricate_clm.h"
 #include "thr_omp.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class PairLubricateCLMOMP : public PairLubricateCLM, public ThrOMP {
  public:
   PairLubricateCLMOMP(class LAMMPS *);
+  ~PairLubricateCLMOMP() override;
   void compute(int, int) override;
   double memory_usage() override;
 
   // the thread's share of the forces, torques and tallies
   struct ThreadSink;
+
+ private:
+  // each thread's own sums of the self squeeze (fix nve/sphere/clm), added
+  // into squeeze_self after the pair loop: no atomics in the loop
+  std::vector<double **> thread_squeeze;
+  int nmax_thread_squeeze;
+  void reserve_thread_squeeze(int nthreads);
 };
 
 }    // namespace LAMMPS_NS
