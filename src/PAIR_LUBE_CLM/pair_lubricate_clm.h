@@ -165,10 +165,6 @@ class PairLubricateCLM : public Pair {
   template <bool TALLY, LubeCLM::ResistanceSet LAW, class Sink>
   void eval_pairs(int iifrom, int iito, Sink &sink);
   template <class Sink> void eval_batched(int iifrom, int iito, Sink &sink);
-  template <class Sink>
-  static void flush_batches(struct ContactBatch &cb, struct LubricationBatch &lb, int nc, int nl,
-                            LubeCLM::FrictionRule rule, LubeCLM::HistoryMode mode, double step,
-                            double drag, int nlocal, int newton_pair, Sink &sink);
   // a partner within reach of a sphere: separation and pair geometry
   struct Partner {
     LubeCLM::Separation sep;    // del, rsq, r, 1/r (1/rsq: contacts only)
@@ -187,6 +183,9 @@ class PairLubricateCLM : public Pair {
     LubeCLM::HistoryMode mode;
     bool split_virial, energy;       // tallies asked for (scalar loop only)
   };
+  template <class Sink>
+  static void flush_batches(struct ContactBatch &cb, struct LubricationBatch &lb, int nc, int nl,
+                            const LoopContext &ctx, double drag, Sink &sink);
   // the contact of a touching pair (its spring, friction and virial parts): the
   // force on i (on j: minus it), the torques; returns the elastic energy
   template <class Sink>

@@ -380,10 +380,9 @@ struct LubricationBatch {
 // 2. and 3. of eval_batched(): the batches' laws, then the springs and the spheres' shares
 template <class Sink>
 void PairLubricateCLM::flush_batches(ContactBatch &cb, LubricationBatch &lb, int nc, int nl,
-                                     LubeCLM::FrictionRule rule, LubeCLM::HistoryMode mode,
-                                     double step, double drag, int nlocal, int newton_pair,
-                                     Sink &sink)
+                                     const LoopContext &ctx, double drag, Sink &sink)
 {
+  const int nlocal = ctx.nlocal, newton_pair = ctx.newton_pair;
   const bool to_squeeze = sink.squeeze != nullptr;
   for (int k = 0; k < nc; k++) {
     LubeCLM::Separation sep;
@@ -399,8 +398,8 @@ void PairLubricateCLM::flush_batches(ContactBatch &cb, LubricationBatch &lb, int
     const double wj[3] = {cb.wjx[k], cb.wjy[k], cb.wjz[k]};
     double shear[3] = {cb.s0[k], cb.s1[k], cb.s2[k]};
     const LubeCLM::ContactPair cp =
-        LubeCLM::contact_pair(LubeCLM::ContactCoeffs{cb.kn[k], cb.kt[k], cb.mu[k], cb.fcl[k]}, rule,
-                              sep, cb.radi[k], cb.radj[k], vij, wi, wj, step, shear, mode);
+        LubeCLM::contact_pair(LubeCLM::ContactCoeffs{cb.kn[k], cb.kt[k], cb.mu[k], cb.fcl[k]}, ctx.rule,
+                              sep, cb.radi[k], cb.radj[k], vij, wi, wj, ctx.step, shear, ctx.mode);
     cb.s0[k] = shear[0];
     cb.s1[k] = shear[1];
     cb.s2[k] = shear[2];
@@ -487,10 +486,15 @@ template <class Sink> void PairLubricateCLM::eval_batched(int iifrom, int iito, 
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const bool lubricated = eta > 0.0;
-  const double step = dt;
-  const LubeCLM::FrictionRule rule = friction_rule;
-  const LubeCLM::HistoryMode mode = update->setupflag ? LubeCLM::HistoryMode::Hold
-                                                      : LubeCLM::HistoryMode::Advance;
+  // the same step context as the scalar loop, without tallies
+  const LoopContext ctx{nlocal,
+                        newton_pair,
+                        dt,
+                        friction_rule,
+                        update->setupflag ? LubeCLM::HistoryMode::Hold
+                                          : LubeCLM::HistoryMode::Advance,
+                        false,
+                        false};
   const double drag = drag_factor(), spin = spin_factor();
   const bool to_squeeze = sink.squeeze != nullptr;
   const PairGeometry *geometry = geometry_table.data();
@@ -511,7 +515,7 @@ template <class Sink> void PairLubricateCLM::eval_batched(int iifrom, int iito, 
 
   // 2. and 3.: the batches' laws, then the springs and the spheres' shares
   auto flush = [&]() {
-    flush_batches(cb, lb, nc, nl, rule, mode, step, drag, nlocal, newton_pair, sink);
+    flush_batches(cb, lb, nc, nl, ctx, drag, sink);
     nc = nl = 0;
   };
 
