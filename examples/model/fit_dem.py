@@ -48,6 +48,8 @@ FREE = ["alpha_hard_f", "alpha_hard_c", "alpha_K", "phi_m", "phi_0", "P_star", "
 # A floor on the relative error of a point: three packings give a spread that is itself
 # uncertain by ~50 %, and N = 1000 adds a finite-size error the spread does not see.
 REL_FLOOR = 0.03
+# where the report gives the depth of the model's S-curve: the stress-controlled sweeps
+PHI_S = (0.55, 0.56, 0.57, 0.575, 0.58, 0.59)
 
 
 def read_rows(path):
@@ -86,14 +88,19 @@ def fit_data(rows, sets):
 
 
 def pdf_constants(rows):
-    """Mean pdf_b, pdf_c of the regime-(a) points that have them, and their spread."""
+    """Median pdf_b, pdf_c of the regime-(a) points that have them, their interquartile
+    ranges, the count, and the medians per phi (the report shows how c moves with phi).
+    Medians, because a point near its friction onset can fit a negative b."""
     have = [r for r in rows if r["regime"] == "a"
             and all(math.isfinite(r.get(k, math.nan)) for k in ("pdf_b", "pdf_c"))]
     if not have:
         return None
     b, c = (np.array([r[k] for r in have]) for k in ("pdf_b", "pdf_c"))
-    spread = lambda x: x.std(ddof=1) if len(x) > 1 else math.nan    # noqa: E731
-    return b.mean(), spread(b), c.mean(), spread(c), len(have)
+    iqr = lambda x: float(np.subtract(*np.percentile(x, [75, 25])))    # noqa: E731
+    by_phi = {phi: (float(np.median([r["pdf_b"] for r in have if r["phi"] == phi])),
+                    float(np.median([r["pdf_c"] for r in have if r["phi"] == phi])))
+              for phi in sorted({r["phi"] for r in have})}
+    return float(np.median(b)), iqr(b), float(np.median(c)), iqr(c), len(have), by_phi
 
 
 def write_csv(path, rows, names):
@@ -132,6 +139,26 @@ def model_curves(tool, params, data, sets_by_regime):
                 "--set", "k_n=%.10g" % (kn / fcl), "--phi", ",".join("%g" % p for p in phis)] + grid)
         curves[regime] = rows
     return curves
+
+
+def dst_window(tool, params):
+    """phi range of the fitted model's S-curves (viscous limit, the file's material): the
+    lowest phi whose curve at imposed pressure has an unstable (decreasing) branch, and at
+    each phi with one the ratio gdot_max/gdot_min across it and its stress range."""
+    phis = np.round(np.arange(0.50, 0.6005, 0.0025), 4)
+    rows = plot_model.run_tool(tool, params, ["flow", "--control", "pressure",
+                                              "--phi", ",".join("%g" % p for p in phis)])
+    onset, depth = None, {}
+    for phi in phis:
+        mine = [r for r in rows if abs(float(r["phi"]) - phi) < 1e-9]
+        unstable = [r for r in mine if r["stable"] == "0"]
+        if unstable and onset is None:
+            onset = float(phi)
+        if unstable:
+            rates = [float(r["gdot_over_gdot0"]) for r in unstable]
+            sig = [float(r["sigma_xy"]) for r in unstable]
+            depth[float(phi)] = (max(rates) / min(rates), min(sig), max(sig))
+    return onset, depth
 
 
 def draw(curves, data, out, sizes):
@@ -198,7 +225,8 @@ def main():
         table = list(csv.DictReader(f))
     with open(path("dem_fit_residuals.csv")) as f:
         residuals = list(csv.DictReader(f))
-    report(args, rows, data, pdf, table, residuals, done.stderr.strip(), fitted)
+    window = dst_window(args.tool, fitted)
+    report(args, rows, data, pdf, table, residuals, done.stderr.strip(), fitted, window)
     curves = model_curves(args.tool, path("dem_fit.params"), data,
                           {reg: (sets[REGIMES[reg]["set"]][3], sets[REGIMES[reg]["set"]][0])
                            for reg in "abc"})
@@ -209,7 +237,7 @@ def main():
                                                    "fit_flow_curves.png")))
 
 
-def report(args, rows, data, pdf, table, residuals, summary, fitted_raw):
+def report(args, rows, data, pdf, table, residuals, summary, fitted_raw, window):
     """dem_fit.params (the fitted file with its errors on top) and dem_fit_report.md."""
     out = os.path.join(args.outdir, "dem_fit.params")
     keys = [t["parameter"] for t in table]
@@ -225,8 +253,8 @@ def report(args, rows, data, pdf, table, residuals, summary, fitted_raw):
         "%s/%s %.2f" % (a, b, float(t["corr_" + b])) for i, (a, t) in enumerate(zip(keys, table))
         for b in keys[i + 1:] if abs(float(t["corr_" + b])) >= 0.5) + " (|r| >= 0.5 only)")
     if pdf:
-        lines.append("# pdf_b, pdf_c: mean of the force-PDF fits of the %d regime-(a) points "
-                     "(spread %.2g, %.2g)" % (pdf[4], pdf[1], pdf[3]))
+        lines.append("# pdf_b, pdf_c: median of the force-PDF fits of the %d regime-(a) points "
+                     "(interquartile range %.2g, %.2g)" % (pdf[4], pdf[1], pdf[3]))
     lines.append("# Not constrained by these data, kept from ness_sun_2016.params: every key not "
                  "listed above.")
     with open(out, "w") as f:
@@ -238,8 +266,15 @@ def report(args, rows, data, pdf, table, residuals, summary, fitted_raw):
         md.append("| %s | %.4g ± %.2g | %.4g |" % (t["parameter"], float(t["fitted"]),
                                                   float(t["std_error"]), start[t["parameter"]]))
     if pdf:
-        md.append("| pdf_b | %.3f (spread %.2f) | 0.75 |" % (pdf[0], pdf[1]))
-        md.append("| pdf_c | %.3f (spread %.2f) | 1.5 |" % (pdf[2], pdf[3]))
+        md.append("| pdf_b | %.3f (median of %d points, interquartile range %.2f) | 0.75 |"
+                  % (pdf[0], pdf[4], pdf[1]))
+        md.append("| pdf_c | %.3f (median of %d points, interquartile range %.2f) | 1.5 |"
+                  % (pdf[2], pdf[4], pdf[3]))
+        md += ["", "Force-PDF constants per phi (median over the regime-(a) points):", "",
+               "| phi | " + " | ".join("%g" % phi for phi in pdf[5]) + " |",
+               "| --- |" + " --- |" * len(pdf[5]),
+               "| pdf_b | " + " | ".join("%.2f" % v[0] for v in pdf[5].values()) + " |",
+               "| pdf_c | " + " | ".join("%.2f" % v[1] for v in pdf[5].values()) + " |"]
     md += ["", "| regime | phi | gdot/gdot_0 | eta_r DEM | eta_r model | residual sigma | P DEM | "
            "P model | residual P | f DEM |", "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for d, r in zip(data, residuals):
@@ -253,6 +288,12 @@ def report(args, rows, data, pdf, table, residuals, summary, fitted_raw):
     md += ["", "Worst sigma_xy residuals: " + "; ".join(
         "%s phi %g rate %g: %s" % (d["regime"], d["phi"], d["gdot_over_gdot0"], fmt_res(r["residual_sigma"]))
         for d, r in worst)]
+    onset, depth = window
+    md += ["", "S-curves of the fitted model (viscous limit): from phi = %s; across the unstable "
+           "branch gdot/gdot_0 falls by a factor %s." % (
+               "%g" % onset if onset is not None else "none below 0.60",
+               ", ".join("%.2f at phi %g (sigma_xy d^2/F_CL %.2g-%.2g)" % (d[0], phi, d[1], d[2])
+                         for phi, d in depth.items() if phi in PHI_S) or "-")]
     with open(os.path.join(args.outdir, "dem_fit_report.md"), "w") as f:
         f.write("\n".join(md) + "\n")
 

@@ -2,6 +2,8 @@
 # SPDX-License-Identifier: GPL-2.0-only
 # Regenerates every figure of examples/model from the constitutive-model tool.
 #   examples/model/make_figures.sh [path/to/lubeclm-model]   (default: build/lubeclm-model)
+# The constants are those fitted to our DEM (dem_fit.params, fit_dem.py); PARAMS=FILE draws
+# another file (PARAMS=examples/model/ness_sun_2016.params: the placeholders it replaced).
 # Optional: DEM=points.csv (columns phi, gdot_over_gdot0, eta_r) to overlay DEM data;
 # PYTHON=... to choose the interpreter (needs numpy and matplotlib).
 set -euo pipefail
@@ -11,7 +13,11 @@ if [ ! -x "$tool" ]; then
   echo "make_figures.sh: no executable tool at '$tool' (build it first, or pass its path)" >&2
   exit 1
 fi
-params=$here/ness_sun_2016.params
+params=${PARAMS:-$here/dem_fit.params}
+if [ ! -f "$params" ]; then
+  echo "make_figures.sh: no parameter file '$params' (examples/flowcurve/make_study.sh fit writes dem_fit.params)" >&2
+  exit 1
+fi
 # numpy and matplotlib come from Debian; a python3 earlier on PATH may lack them.
 python=${PYTHON:-python3}
 if ! "$python" -c 'import numpy, matplotlib' 2>/dev/null; then python=/usr/bin/python3; fi
