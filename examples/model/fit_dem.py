@@ -201,10 +201,13 @@ def main():
     ap.add_argument("--tool", default=os.path.join(REPO, "build", "lubeclm-model"))
     ap.add_argument("--outdir", default=HERE)
     ap.add_argument("--free", default=",".join(FREE))
+    ap.add_argument("--regimes", default="abc",
+                    help="regimes fitted (default abc; e.g. --regimes a --free without alpha_K: "
+                         "the viscous constants alone)")
     args = ap.parse_args()
     sets = study.read_sets()
     rows = read_rows(args.csv)
-    data = fit_data(rows, sets)
+    data = [d for d in fit_data(rows, sets) if d["regime"] in args.regimes]
     if len(data) < 10:
         sys.exit(f"fit_dem.py: only {len(data)} usable points in {args.csv}")
     path = lambda name: os.path.join(args.outdir, name)    # noqa: E731
