@@ -174,12 +174,13 @@ def draw(curves, data, out, sizes):
         colours = dict(zip(phis, plt.cm.viridis(np.linspace(0.0, 0.9, max(len(phis), 1)))))
         for phi in phis:
             mine = [r for r in curves.get(regime, []) if abs(float(r["phi"]) - phi) < 1e-9]
-            for stable in ("1", "0"):
-                sel = [r for r in mine if r["stable"] == stable]
-                if sel:
-                    ax.plot([float(r["gdot_over_gdot0"]) for r in sel], [float(r["eta_r"]) for r in sel],
-                            "-" if stable == "1" else "x", color=colours[phi], lw=1.0, ms=3,
-                            alpha=0.8)
+            # one line per branch of the S-curve (0 below it, 2 above, 1 the unstable middle)
+            for branch in sorted({r["branch"] for r in mine}):
+                sel = sorted((r for r in mine if r["branch"] == branch),
+                             key=lambda r: float(r["gdot_over_gdot0"]))
+                stable = all(r["stable"] == "1" for r in sel)
+                ax.plot([float(r["gdot_over_gdot0"]) for r in sel], [float(r["eta_r"]) for r in sel],
+                        "-" if stable else ":", color=colours[phi], lw=1.0, alpha=0.8)
             sel = sorted((d for d in pts if d["phi"] == phi), key=lambda d: d["gdot_over_gdot0"])
             ax.errorbar([d["gdot_over_gdot0"] for d in sel], [d["eta_r"] for d in sel],
                         yerr=[d["eta_r_se"] for d in sel], fmt="o", color=colours[phi], mec="k",
@@ -188,7 +189,7 @@ def draw(curves, data, out, sizes):
         ax.legend(fontsize=7, loc="upper left")
     axes[0].set_ylabel(r"$\eta_r$")
     fig.suptitle("DEM (points: mean and standard error, %s) and the fitted model at the same "
-                 "conditions (lines: stable states, x: unstable)" % sizes, fontsize=9)
+                 "conditions (lines: stable branches, dotted: unstable)" % sizes, fontsize=9)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
