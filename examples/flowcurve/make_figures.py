@@ -55,7 +55,7 @@ def read_rows(path):
     for r in rows:
         for k, v in r.items():
             if k not in ("regime", "set"):
-                r[k] = float(v)
+                r[k] = float(v) if v != "" else math.nan    # e.g. no force PDF in (b), (c)
     return rows
 
 
@@ -96,7 +96,7 @@ def flow_curves(rows, tool, out, params=MODEL_PARAMS):
             sel = [r for r in pts if r["phi"] == phi]
             ax.errorbar([x_of(r) for r in sel], [r["eta_r"] for r in sel],
                         yerr=[r["eta_r_se"] for r in sel], fmt="o-", color=col[phi], mec="k",
-                        ms=5, capsize=2, label=r"$\phi = %.2f$" % phi)
+                        ms=5, capsize=2, label=r"$\phi = %g$" % phi)
         xs = [x_of(r) for r in pts] or [1.0]
         ys = [r["eta_r"] for r in pts] or [1.0]
         ax.set_xlim(min(xs) / 10, max(xs) * 10)
@@ -226,7 +226,7 @@ def microstructure(rows, out_rate, out_phi):
     pts = select(rows, regime="a", hmax=0.05)
     phis = sorted({r["phi"] for r in pts if r["gdot_over_gdot0"] == 0.03})
     col = colours_of(phis)
-    groups = [(labelled(r"$\phi=%.2f$" % phi, lambda r, phi=phi: r["phi"] == phi), col[phi], "-")
+    groups = [(labelled(r"$\phi=%g$" % phi, lambda r, phi=phi: r["phi"] == phi), col[phi], "-")
               for phi in phis]
     micro_figure(pts, groups, "gdot_over_gdot0", r"$\dot\gamma/\dot\gamma_0$",
                  "Microstructure across the frictional transition (regime a; squares: "
