@@ -66,7 +66,9 @@ def main():
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("csv")
     p.add_argument("--model", default=os.path.join(HERE, "../../build/lubeclm-model"))
-    p.add_argument("--params", default=os.path.join(HERE, "../model/ness_sun_2016.params"))
+    fitted = os.path.join(HERE, "../model/dem_fit.params")    # the fit to our DEM, else the placeholders
+    p.add_argument("--params", default=fitted if os.path.exists(fitted)
+                   else os.path.join(HERE, "../model/ness_sun_2016.params"))
     p.add_argument("--phi", type=float, default=0.56)
     p.add_argument("--output", default=None, help="PNG (default: next to the CSV)")
     p.add_argument("--flowcurve", help="study CSV of ../flowcurve: its regime-(a) points at --phi")
