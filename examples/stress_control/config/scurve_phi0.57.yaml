@@ -13,8 +13,9 @@ kn: 1.0e5
 min_strain: 10
 dt: 2.0e-4                 # fix nve/sphere/clm: both limits unchanged from explicit 2e-5 (bench/timestep_scan.py)
 strain: 30                 # caps the steps: strain 30 at rate0 = 0.05
-# 10 and 30: eta_r of the first N = 1000 runs (4200 and 5000-16000 over strain 0.5-2.3 at
-# the old guesses 1800 and 2000, whose gdot then fell to 0.4x and 0.15x rate0: 5x the steps)
+# 10: eta_r of the first N = 1000 run (4200 at the old guess 1800, whose gdot then fell to
+# 0.4x rate0); 30: eta_r ~ 3300 of the frictional branch at imposed rate (results_fit.csv,
+# phi 0.57, rate 0.03-1), so that gdot ~ rate0 and St ~ 0.05 (see README.md, "First runs")
 stress:                    # etar0: expected eta_r, sets F_CL so that gdot ~ rate0 (St ~ 0.05)
   - {value: 0.03, etar0: 29}
   - {value: 0.1, etar0: 30}
@@ -22,7 +23,7 @@ stress:                    # etar0: expected eta_r, sets F_CL so that gdot ~ rat
   - {value: 1, etar0: 280}
   - {value: 3, etar0: 830}
   - {value: 10, etar0: 4200}
-  - {value: 30, etar0: 13000}
+  - {value: 30, etar0: 3300}     # 13000 gave eta_r 453 at St 1.4 (inertial, not this curve); the viscous branch has ~3300
 rate: []
 ranks: 1
 flowcurve: ../flowcurve/results_fit.csv
