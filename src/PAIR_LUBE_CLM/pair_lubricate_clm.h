@@ -183,6 +183,9 @@ class PairLubricateCLM : public Pair {
     LubeCLM::HistoryMode mode;
     bool split_virial, energy;       // tallies asked for (scalar loop only)
   };
+  // this step's context; the spring advances only on real steps, not while setup
+  // evaluates forces
+  LoopContext loop_context(bool split_virial, bool energy) const;
   template <class Sink>
   static void flush_batches(struct ContactBatch &cb, struct LubricationBatch &lb, int nc, int nl,
                             const LoopContext &ctx, double drag, Sink &sink);

@@ -119,6 +119,18 @@ PairLubricateCLM::lubrication(const LubeCLM::Separation &sep, double radi, doubl
    the contact of a touching pair in the scalar loop, with its tallies
 ------------------------------------------------------------------------- */
 
+inline PairLubricateCLM::LoopContext PairLubricateCLM::loop_context(bool split_virial,
+                                                                 bool energy) const
+{
+  return {atom->nlocal,
+          force->newton_pair,
+          dt,
+          friction_rule,
+          update->setupflag ? LubeCLM::HistoryMode::Hold : LubeCLM::HistoryMode::Advance,
+          split_virial,
+          energy};
+}
+
 template <class Sink>
 LUBECLM_ALWAYS_INLINE double
 PairLubricateCLM::contact(const LoopContext &ctx, int i, int j, int itype, int jtype,
@@ -219,15 +231,7 @@ void PairLubricateCLM::eval_pairs(int iifrom, int iito, Sink &sink)
   const int newton_pair = force->newton_pair;
   const bool lubricated = eta > 0.0;
   constexpr bool symmetric = LAW != LubeCLM::ResistanceSet::StockPoly;
-  // the spring advances only on real steps, not while setup evaluates forces
-  const LoopContext ctx{nlocal,
-                        newton_pair,
-                        dt,
-                        friction_rule,
-                        update->setupflag ? LubeCLM::HistoryMode::Hold
-                                          : LubeCLM::HistoryMode::Advance,
-                        TALLY && vflag_either,
-                        TALLY && eflag_either};
+  const LoopContext ctx = loop_context(TALLY && vflag_either, TALLY && eflag_either);
   const double drag = drag_factor(), spin = spin_factor();
 
   int *ilist = list->ilist;
@@ -486,15 +490,7 @@ template <class Sink> void PairLubricateCLM::eval_batched(int iifrom, int iito, 
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const bool lubricated = eta > 0.0;
-  // the same step context as the scalar loop, without tallies
-  const LoopContext ctx{nlocal,
-                        newton_pair,
-                        dt,
-                        friction_rule,
-                        update->setupflag ? LubeCLM::HistoryMode::Hold
-                                          : LubeCLM::HistoryMode::Advance,
-                        false,
-                        false};
+  const LoopContext ctx = loop_context(false, false);    // no tallies on this loop
   const double drag = drag_factor(), spin = spin_factor();
   const bool to_squeeze = sink.squeeze != nullptr;
   const PairGeometry *geometry = geometry_table.data();
