@@ -41,8 +41,24 @@ def model_state(tool, phi, rate):
     return rows[0] if len(rows) == 1 else None    # a single state (no S-curve) only
 
 
+def check_pdf_constants():
+    """The force-PDF constants are medians over the regime-(a) points: one onset point with
+    a wild b (as phi 0.50, rate 0.1 gave, b = -0.94) must not move them; the other regimes
+    (no PDF, empty cells read as NaN) are left out."""
+    sys.path.insert(0, os.path.dirname(FIT_DEM))
+    import fit_dem
+    rows = [dict(regime="a", phi=0.55, pdf_b=b, pdf_c=c)
+            for b, c in ((0.45, 0.40), (0.50, 0.45), (-0.94, 0.19), (0.55, 0.50))]
+    rows.append(dict(regime="b", phi=0.55, pdf_b=math.nan, pdf_c=math.nan))
+    b, _, c, _, count, by_phi = fit_dem.pdf_constants(rows)
+    assert count == 4, count
+    assert abs(b - 0.475) < 1e-12 and abs(c - 0.425) < 1e-12, (b, c)    # medians of 4
+    assert set(by_phi) == {0.55}, by_phi
+
+
 def main():
     tool = sys.argv[1]
+    check_pdf_constants()
     rows = []
     for phi in (0.50, 0.53, 0.55):
         for rate in (0.001, 0.01, 0.03, 0.1, 0.3, 1.0):
