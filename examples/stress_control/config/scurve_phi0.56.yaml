@@ -1,6 +1,7 @@
 # The S-curve at phi = 0.56 (README.md, "The S-curve at N = 1000"): as scurve_phi0.57.yaml,
 # near the onset of DST (the N = 300 sweep of README.md). The etar0 guesses (they set
-# F_CL, hence the rate) take the frictional branch ~2x lower than at 0.57.
+# F_CL, hence the rate) take the frictional branch eta_r ~ 1000 of results_fit.csv (phi 0.56,
+# rate 0.03-1), 3x lower than at 0.57.
 #   snakemake -s examples/stress_control/Snakefile -d examples/stress_control -j 2 \
 #             --rerun-triggers mtime --configfile examples/stress_control/config/scurve_phi0.56.yaml
 name: scurve_phi0.56

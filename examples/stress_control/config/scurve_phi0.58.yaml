@@ -1,6 +1,8 @@
 # The S-curve at phi = 0.58 (README.md, "The S-curve at N = 1000"): as scurve_phi0.57.yaml,
-# at phi_m of mu = 1 (the frictional branch diverges near here). The etar0 guesses (they set
-# F_CL, hence the rate) take the frictional branch ~3x higher than at 0.57.
+# at the fitted phi_m = 0.580 (the frictional branch diverges here). The etar0 guesses (they
+# set F_CL, hence the rate) scale the phi = 0.57 runs, whose eta_r was 0.03, 0.15, 0.5 and 0.7
+# of the frictional branch at sigma_xy/P* = 0.3, 1, 3 and 10, to the branch at 0.58:
+# eta_r ~ 6600 at imposed rate (results_fit.csv, rate 0.03-1).
 #   snakemake -s examples/stress_control/Snakefile -d examples/stress_control -j 2 \
 #             --rerun-triggers mtime --configfile examples/stress_control/config/scurve_phi0.58.yaml
 name: scurve_phi0.58
@@ -16,11 +18,11 @@ strain: 30                 # caps the steps: strain 30 at rate0 = 0.05
 stress:                    # etar0: expected eta_r, sets F_CL so that gdot ~ rate0 (St ~ 0.05)
   - {value: 0.03, etar0: 33}
   - {value: 0.1, etar0: 40}
-  - {value: 0.3, etar0: 110}
-  - {value: 1, etar0: 370}
-  - {value: 3, etar0: 3000}
-  - {value: 10, etar0: 20000}
-  - {value: 30, etar0: 60000}
+  - {value: 0.3, etar0: 200}
+  - {value: 1, etar0: 1000}
+  - {value: 3, etar0: 3200}
+  - {value: 10, etar0: 5000}
+  - {value: 30, etar0: 6600}
 rate: []
 ranks: 1
 flowcurve: ../flowcurve/results_fit.csv
