@@ -40,9 +40,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(REPO, "examples", "model"))
 import plot_model  # noqa: E402
+from model_params import PLACEHOLDERS as MODEL_PARAMS, figure_params  # noqa: E402
 
-MODEL_PARAMS = os.path.join(REPO, "examples", "model", "ness_sun_2016.params")    # placeholders
-FITTED_PARAMS = os.path.join(REPO, "examples", "model", "dem_fit.params")        # fit_dem.py
 ST0 = {"a": 0.05, "b": 10.0, "c": 1e7}     # St(gdot_0) of each set (potentials file)
 TITLE = {"a": "(a) viscous: St = 0.05, F$_{CL}$ varied",
          "b": "(b) onset near St = 1: St($\\dot\\gamma_0$) = 10",
@@ -304,7 +303,7 @@ def main():
     ap.add_argument("--runs", default=os.path.join(HERE, "runs_reduced"))
     ap.add_argument("--tool", default=os.path.join(REPO, "build", "lubeclm-model"))
     ap.add_argument("--outdir", default=HERE, help="folder of the PNGs (default: here)")
-    ap.add_argument("--params", default=FITTED_PARAMS if os.path.exists(FITTED_PARAMS) else MODEL_PARAMS,
+    ap.add_argument("--params", default=figure_params(),
                     help="constants of the model lines (default: ../model/dem_fit.params, the "
                          "fit to our DEM; ../model/ness_sun_2016.params before there is one)")
     ap.add_argument("--constraint2d-png",

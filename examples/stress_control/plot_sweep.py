@@ -29,7 +29,9 @@ except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "model"))
 import sweep  # noqa: E402
+from model_params import figure_params  # noqa: E402
 
 
 def flowcurve_points(path, phi):
@@ -66,9 +68,8 @@ def main():
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("csv")
     p.add_argument("--model", default=os.path.join(HERE, "../../build/lubeclm-model"))
-    fitted = os.path.join(HERE, "../model/dem_fit.params")    # the fit to our DEM, else the placeholders
-    p.add_argument("--params", default=fitted if os.path.exists(fitted)
-                   else os.path.join(HERE, "../model/ness_sun_2016.params"))
+    p.add_argument("--params", default=figure_params(),
+                   help="model constants (default: ../model/dem_fit.params, the fit to our DEM)")
     p.add_argument("--phi", type=float, default=0.56)
     p.add_argument("--output", default=None, help="PNG (default: next to the CSV)")
     p.add_argument("--flowcurve", help="study CSV of ../flowcurve: its regime-(a) points at --phi")
