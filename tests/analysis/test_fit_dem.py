@@ -6,7 +6,8 @@ The synthetic regime-(a) points are made by the model in the DEM's own units (d 
 eta_f = 1, kn 1e5, gdot = 0.05, F_CL = 1.5 pi eta_f gdot / (gdot/gdot_0), P* = P*_ratio F_CL),
 i.e. without the change of units that fit_dem.py makes (to each point's F_CL = 1): a wrong
 conversion there (of the rate, the viscosity, the stiffness or the pressure) would not give
-the constants back.
+the constants back. Also checked: the force-PDF constants (medians) and the report's DST
+window against its analytic onset.
 
     test_fit_dem.py TOOL
 """
@@ -56,9 +57,33 @@ def check_pdf_constants():
     assert set(by_phi) == {0.55}, by_phi
 
 
+def check_dst_window(tool, work):
+    """The report's DST window against the analytic onset: for f = exp(-P*/P), hard particles,
+    S-curves exist from phi_DST = phi_0 - 2 exp(-1/2) (phi_0 - phi_m)
+    (doc/constitutive_model.rst); dst_window() must report the first phi of its 0.0025 grid
+    at or above it, with a rate that falls across the unstable branch."""
+    import fit_dem
+    with open(START) as f:
+        base = [ln for ln in f
+                if ln.split("=")[0].strip() not in ("friction_model", "phi_m", "phi_0")]
+    for phi_m, phi_0 in ((0.58, 0.64), (0.57, 0.66), (0.585, 0.62)):
+        params = os.path.join(work, "exp.params")
+        with open(params, "w") as f:
+            f.writelines(base)
+            f.write("friction_model = exp\nphi_m = %r\nphi_0 = %r\n" % (phi_m, phi_0))
+        onset, depth = fit_dem.dst_window(tool, params)
+        analytic = phi_0 - 2.0 * math.exp(-0.5) * (phi_0 - phi_m)
+        assert onset is not None and analytic <= onset < analytic + 0.0025, \
+            (phi_m, phi_0, onset, analytic)
+        assert min(depth) == onset and all(ratio > 1 for ratio, _, _ in depth.values()), depth
+        print("DST window from phi %.4f (analytic %.4f) at phi_m %g, phi_0 %g" % (onset, analytic, phi_m, phi_0))
+
+
 def main():
     tool = sys.argv[1]
     check_pdf_constants()
+    with tempfile.TemporaryDirectory() as work:
+        check_dst_window(tool, work)
     rows = []
     for phi in (0.50, 0.53, 0.55):
         for rate in (0.001, 0.01, 0.03, 0.1, 0.3, 1.0):
