@@ -76,7 +76,8 @@ def check_dst_window(tool, work):
         assert onset is not None and analytic <= onset < analytic + 0.0025, \
             (phi_m, phi_0, onset, analytic)
         assert min(depth) == onset and all(ratio > 1 for ratio, _, _ in depth.values()), depth
-        print("DST window from phi %.4f (analytic %.4f) at phi_m %g, phi_0 %g" % (onset, analytic, phi_m, phi_0))
+        print("DST window from phi %.4f (analytic %.4f) at phi_m %g, phi_0 %g"
+              % (onset, analytic, phi_m, phi_0))
 
 
 def main():
