@@ -142,8 +142,11 @@ add_test(NAME analysis_fit_scripts
 add_test(NAME analysis_flowcurve_scripts
          COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_flowcurve_scripts.py
                  ${PROJECT_SOURCE_DIR}/examples/flowcurve)
+add_test(NAME analysis_stress_sweep
+         COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_stress_sweep.py
+                 ${PROJECT_SOURCE_DIR}/examples/stress_control)
 set_tests_properties(analysis_force_pdf analysis_fit_scripts analysis_flowcurve_scripts
-                     PROPERTIES LABELS unit TIMEOUT 300)
+                     analysis_stress_sweep PROPERTIES LABELS unit TIMEOUT 300)
 if(TARGET lubeclm-model)
   # fit_dem.py's change of units: constants recovered from points the model made in DEM units
   add_test(NAME analysis_fit_dem

@@ -111,10 +111,22 @@ def main():
         ax.set_xlim(0.01, 300)
     ax1.set_ylabel(r"$\dot\gamma/\dot\gamma_0$")
     ax2.set_ylabel(r"$\eta_r$")
-    ax2.set_ylim(10, 3000)
+    ax2.set_ylim(10, 3e4)
     ax1.set_ylim(1e-3, 10)
     ax1.legend(fontsize=8)
     ax1.set_title(f"phi = {args.phi}")
+    branch = sweep.decreasing_branch(rows)
+    if branch:
+        errors, a, b, resolved = branch
+        verdict = ("decreasing branch%s: gdot/gdot_0 %.4g +- %.2g at sigma_xy/P* %.3g -> %.4g +- %.2g "
+                   "at %.3g, a fall of %.1f standard errors"
+                   % ("" if resolved else " (not resolved)", float(a["rate_hat"]),
+                      float(a["rate_hat_err"]), float(a["sigma_hat"]), float(b["rate_hat"]),
+                      float(b["rate_hat_err"]), float(b["sigma_hat"]), errors))
+    else:
+        verdict = "no decreasing branch: the rate rises with the stress at every state"
+    print(verdict)
+    ax2.set_title(verdict.split(":")[0], fontsize=9)
     fig.tight_layout()
     out = args.output or os.path.splitext(args.csv)[0] + ".png"
     fig.savefig(out, dpi=120)

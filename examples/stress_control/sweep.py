@@ -133,6 +133,26 @@ def combine(rows):
     return out
 
 
+def decreasing_branch(rows, resolved=3.0):
+    """The decreasing branch of the flow curve at imposed stress, over combined rows
+    (combine()): of all pairs of states a, b with measured sigma_a < sigma_b and gdot_a >
+    gdot_b, the one whose fall gdot_a - gdot_b is the most standard errors (the two added in
+    quadrature). Returns (errors, a, b, resolved: errors >= resolved), or None when the rate
+    never falls as the stress rises."""
+    states = sorted((r for r in rows if r["control"] == "stress"), key=lambda r: float(r["sigma_hat"]))
+    best = None
+    for i, a in enumerate(states):
+        for b in states[i + 1:]:
+            fall = float(a["rate_hat"]) - float(b["rate_hat"])
+            if fall <= 0.0 or float(b["sigma_hat"]) <= float(a["sigma_hat"]):
+                continue
+            err = math.hypot(float(a["rate_hat_err"]), float(b["rate_hat_err"]))
+            errors = fall / err if err > 0.0 else math.inf
+            if best is None or errors > best[0]:
+                best = (errors, a, b)
+    return None if best is None else best + (best[0] >= resolved,)
+
+
 def write_csv(rows, path):
     rows = sorted(rows, key=lambda r: (r["control"] != "stress", float(r["imposed"]), int(r["seed"])))
     with open(path, "w", newline="") as out:
