@@ -126,7 +126,7 @@ def main():
     else:
         verdict = "no decreasing branch: the rate rises with the stress at every state"
     print(verdict)
-    ax2.set_title("largest fall of the rate with rising stress: %s" % (
+    ax2.set_title("rate falling with rising stress: %s" % (
         "none" if not branch else "%.1f standard errors (%s)"
         % (branch[0], "resolved" if branch[3] else "not resolved")), fontsize=9)
     fig.tight_layout()
