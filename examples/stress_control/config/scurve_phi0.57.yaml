@@ -12,7 +12,7 @@ seeds: [1, 2, 3]
 kn: 1.0e5
 min_strain: 10
 dt: 2.0e-4                 # fix nve/sphere/clm: both limits unchanged from explicit 2e-5 (bench/timestep_scan.py)
-strain: 30                 # caps the steps: strain 30 at rate0 = 0.05
+strain: 40                 # caps the steps (4e6): strain 40 at rate0 = 0.05, so that gdot down to rate0/4 reaches strain 10 (30 left sigma_xy/P* = 3, seed 1, at phi 0.57 at 9.7)
 # 10: eta_r of the first N = 1000 run (4200 at the old guess 1800, whose gdot then fell to
 # 0.4x rate0); 30: eta_r ~ 3300 of the frictional branch at imposed rate (results_fit.csv,
 # phi 0.57, rate 0.03-1), so that gdot ~ rate0 and St ~ 0.05 (see README.md, "First runs")
