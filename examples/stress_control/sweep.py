@@ -13,8 +13,9 @@ gdot/gdot_0), their standard errors, eta_r and its error, f (frictional fraction
 contacts), Z_frictional, strain (total). Errors: standard error of the mean of 5 blocks
 of the averaged window. A sweep over several packings (config `seeds`) has one row per
 run; combine() gives the mean over packings with the standard error of their spread.
-Config keys beyond the points: kn (contact stiffness, default 1e4), dt (default 1e-4) and
-min_strain (> 0: every run shears this far in real strain, `strain` then caps its steps).
+Config keys beyond the points: kn (contact stiffness, default 1e4), dt (default 1e-4),
+min_strain (> 0: every run shears this far in real strain, `strain` then caps its steps) and
+gain, average (the stress controller's k and gamma_a, defaults 20 and 0.0125).
 
     sweep.py --config config/phi0.56.yaml      # lists the points
     sweep.py --analyse RUNDIR                  # the averages of one finished run
@@ -52,7 +53,7 @@ def points_of(config):
     N, phi = int(config["N"]), float(config["phi"])
     seeds = [int(s) for s in config["seeds"]] if "seeds" in config else [int(config["seed"])]
     default_strain = float(config["strain"])
-    extra = {k: config[k] for k in ("kn", "min_strain", "dt") if k in config}
+    extra = {k: config[k] for k in ("kn", "min_strain", "dt", "gain", "average") if k in config}
     dt = float(config.get("dt", 1e-4))
     pts = []
     for control in ("stress", "rate"):

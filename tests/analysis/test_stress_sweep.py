@@ -3,7 +3,8 @@
 # The stress-control sweep's analysis (examples/stress_control/sweep.py): packings combined
 # into a mean and the standard error of their spread, and the decreasing-branch verdict of
 # the S-curve figure (the fall of the rate with rising stress, in standard errors), on
-# states whose answers are worked out by hand.
+# states whose answers are worked out by hand; the controller settings of a config reach
+# the command line of its runs.
 #   usage: test_stress_sweep.py <examples/stress_control folder>
 
 import math
@@ -55,7 +56,21 @@ def test_decreasing_branch():
     assert sweep.decreasing_branch(list(reversed(rising))) is None
 
 
+def test_points_pass_the_controller_settings():
+    config = dict(N=1000, phi=0.57, seeds=[1, 2], strain=40, dt=2e-4, min_strain=10, gain=80,
+                  average=0.003125, stress=[dict(value=1, etar0=280)])
+    points = sweep.points_of(config)
+    assert [p["name"] for p in points] == ["stress_1_seed1", "stress_1_seed2"], points
+    args = sweep.lmp_args(points[0], "plugin.so")
+    for key, value in (("gain", "80"), ("average", "0.003125"), ("sigma_hat", "1"),
+                       ("etar0", "280"), ("min_strain", "10")):
+        i = args.index(key)
+        assert args[i - 1] == "-var" and args[i + 1] == value, (key, args)
+    assert points[0]["steps"] == 4000000, points[0]    # strain 40 at rate0 0.05, dt 2e-4
+
+
 if __name__ == "__main__":
+    test_points_pass_the_controller_settings()
     test_combine()
     test_decreasing_branch()
     print("stress-control sweep analysis: combine and decreasing_branch as worked out")
