@@ -6,6 +6,8 @@
 #             --rerun-triggers mtime --configfile examples/stress_control/config/scurve_phi0.56.yaml
 name: scurve_phi0.56
 output: scurve_phi0.56.csv
+gain: 320                  # the stiff controller of scurve_phi0.57_k320.yaml (the default 20 let
+average: 0.00078125        # the branch states oscillate); gamma_a = 1/(4k), critically damped
 N: 1000
 phi: 0.56
 seeds: [1, 2, 3]
