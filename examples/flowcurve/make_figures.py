@@ -20,7 +20,6 @@ Writes here:
 """
 
 import argparse
-import csv
 import math
 import os
 import sys
@@ -40,22 +39,13 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(REPO, "examples", "model"))
 import plot_model  # noqa: E402
+import study  # noqa: E402
 from model_params import PLACEHOLDERS as MODEL_PARAMS, figure_params  # noqa: E402
 
 ST0 = {"a": 0.05, "b": 10.0, "c": 1e7}     # St(gdot_0) of each set (potentials file)
 TITLE = {"a": "(a) viscous: St = 0.05, F$_{CL}$ varied",
          "b": "(b) onset near St = 1: St($\\dot\\gamma_0$) = 10",
          "c": "(c) onset near St = 300: St($\\dot\\gamma_0$) = 10$^7$"}
-
-
-def read_rows(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    for r in rows:
-        for k, v in r.items():
-            if k not in ("regime", "set"):
-                r[k] = float(v) if v != "" else math.nan    # e.g. no force PDF in (b), (c)
-    return rows
 
 
 def select(rows, **kw):
@@ -314,7 +304,7 @@ def main():
     want = lambda name: args.only in (None, name)    # noqa: E731
     out = lambda name: os.path.join(args.outdir, name)    # noqa: E731
     os.makedirs(args.outdir, exist_ok=True)
-    rows = read_rows(args.csv)
+    rows = study.read_csv(args.csv)
     written = []
     for name, fn in [("flow_curves.png", lambda o: flow_curves(rows, args.tool, o, args.params)),
                      ("viscosity_vs_phi.png", lambda o: viscosity_vs_phi(rows, o)),

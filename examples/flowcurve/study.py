@@ -203,6 +203,15 @@ def write_csv(rows, path):
             w.writerow({k: (("%.6g" % v) if isinstance(v, float) else v) for k, v in r.items()})
 
 
+def read_csv(path):
+    """A study CSV (write_csv) back as numbers: every column but regime and set is a float,
+    and an empty cell (pdf_* outside regime (a)) is NaN."""
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return [{k: (v if k in ("regime", "set") else float(v) if v != "" else math.nan)
+             for k, v in r.items()} for r in rows]
+
+
 def main():
     import yaml
     ap = argparse.ArgumentParser(description=__doc__,

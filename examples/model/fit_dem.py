@@ -52,13 +52,6 @@ REL_FLOOR = 0.03
 PHI_S = (0.55, 0.56, 0.57, 0.575, 0.58, 0.59)
 
 
-def read_rows(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    num = lambda v: float(v) if v not in ("", "nan") else math.nan    # noqa: E731
-    return [{k: (v if k in ("regime", "set") else num(v)) for k, v in r.items()} for r in rows]
-
-
 def material_of(row, sets):
     """(F_CL, k_n, gdot) of a study row in the DEM's units (d = rho = eta_f = 1)."""
     kn, _, _, fcl = sets[row["set"]]
@@ -207,7 +200,7 @@ def main():
                          "the viscous constants alone)")
     args = ap.parse_args()
     sets = study.read_sets()
-    rows = read_rows(args.csv)
+    rows = study.read_csv(args.csv)
     data = [d for d in fit_data(rows, sets) if d["regime"] in args.regimes]
     if len(data) < 10:
         sys.exit(f"fit_dem.py: only {len(data)} usable points in {args.csv}")
