@@ -7,7 +7,7 @@ pressure: the whole curve, stable and unstable) and, with --flowcurve, the rate-
 flow curve of the same phi from a study CSV of ../flowcurve (regime (a)).
 
     ./plot_sweep.py sweep.csv --model ../../build/lubeclm-model --phi 0.56
-    ./plot_sweep.py scurve_phi0.57.csv --phi 0.57 --flowcurve ../flowcurve/results_fit.csv
+    ./plot_sweep.py scurve_phi0.57.csv --phi 0.57 --flowcurve ../flowcurve/results_fit.csv --table
 """
 import argparse
 import csv
@@ -73,6 +73,8 @@ def main():
     p.add_argument("--phi", type=float, default=0.56)
     p.add_argument("--output", default=None, help="PNG (default: next to the CSV)")
     p.add_argument("--flowcurve", help="study CSV of ../flowcurve: its regime-(a) points at --phi")
+    p.add_argument("--table", action="store_true",
+                   help="also print the imposed-stress states as a Markdown table (README.md)")
     args = p.parse_args()
     rows = list(csv.DictReader(open(args.csv)))
     if rows and "seed" in rows[0]:
@@ -118,17 +120,18 @@ def main():
     branch = sweep.decreasing_branch(rows)
     if branch:
         errors, a, b, resolved = branch
-        verdict = ("decreasing branch%s: gdot/gdot_0 %.4g +- %.2g at sigma_xy/P* %.3g -> %.4g +- %.2g "
-                   "at %.3g, a fall of %.1f standard errors"
-                   % ("" if resolved else " (not resolved)", float(a["rate_hat"]),
-                      float(a["rate_hat_err"]), float(a["sigma_hat"]), float(b["rate_hat"]),
-                      float(b["rate_hat_err"]), float(b["sigma_hat"]), errors))
+        state = "resolved" if resolved else "not resolved"
+        print("decreasing branch (%s): gdot/gdot_0 %.4g +- %.2g at sigma_xy/P* %.3g -> %.4g +- %.2g "
+              "at %.3g, a fall of %.1f standard errors"
+              % (state, float(a["rate_hat"]), float(a["rate_hat_err"]), float(a["sigma_hat"]),
+                 float(b["rate_hat"]), float(b["rate_hat_err"]), float(b["sigma_hat"]), errors))
+        title = "%.1f standard errors (%s)" % (errors, state)
     else:
-        verdict = "no decreasing branch: the rate rises with the stress at every state"
-    print(verdict)
-    ax2.set_title("rate falling with rising stress: %s" % (
-        "none" if not branch else "%.1f standard errors (%s)"
-        % (branch[0], "resolved" if branch[3] else "not resolved")), fontsize=9)
+        print("no decreasing branch: the rate rises with the stress at every state")
+        title = "none"
+    ax2.set_title("rate falling with rising stress: " + title, fontsize=9)
+    if args.table:
+        print(sweep.markdown_table(rows))
     fig.tight_layout()
     out = args.output or os.path.splitext(args.csv)[0] + ".png"
     fig.savefig(out, dpi=120)

@@ -10,8 +10,11 @@ of this folder (Snakefile; the sweeps in config/*.yaml):
 Each run is averaged over the second half of its strain. Columns of the CSV: control,
 phi, imposed, seed, sigma_hat, rate_hat (measured; sigma_hat = sigma_xy/P*, rate_hat =
 gdot/gdot_0), their standard errors, eta_r and its error, f (frictional fraction of
-contacts), Z_frictional, strain (total). Errors: standard error of the mean of 5 blocks
-of the averaged window. A sweep over several packings (config `seeds`) has one row per
+contacts), Z_frictional, strain (total), and the fluctuations in time over the same
+window: rate_cv (standard deviation of gdot over its mean), f_p5 and f_p95 (percentiles of
+f) and episodes (frictional episodes per unit strain: rises of f through 1/2). A state that
+switches between the frictionless and the frictional branch shows rate_cv ~ 1, f_p5 ~ 0,
+f_p95 ~ 1. Errors: standard error of the mean of 5 blocks of the averaged window. A sweep over several packings (config `seeds`) has one row per
 run; combine() gives the mean over packings with the standard error of their spread.
 Config keys beyond the points: kn (contact stiffness, default 1e4), dt (default 1e-4),
 min_strain (> 0: every run shears this far in real strain, `strain` then caps its steps) and
@@ -37,7 +40,8 @@ except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 COLUMNS = ["control", "phi", "imposed", "seed", "sigma_hat", "sigma_hat_err", "rate_hat", "rate_hat_err",
-           "eta_r", "eta_r_err", "f", "Z_frictional", "strain"]
+           "eta_r", "eta_r_err", "f", "Z_frictional", "strain", "rate_cv", "f_p5", "f_p95", "episodes"]
+FLUCTUATIONS = ("rate_cv", "f_p5", "f_p95", "episodes")
 
 
 def expected_eta_r(sigma_hat):
@@ -107,10 +111,14 @@ def analyse(rundir, control):
     sem = lambda a: a.std(ddof=1) / math.sqrt(len(a))    # noqa: E731
     fcl = fcl_of(rundir, control)
     gdot0 = fcl / (1.5 * math.pi)
+    window = f[keep]
+    rises = np.count_nonzero((window[1:] > 0.5) & (window[:-1] <= 0.5))
     return dict(sigma_hat=s.mean() / fcl, sigma_hat_err=sem(s) / fcl,
                 rate_hat=g.mean() / gdot0, rate_hat_err=sem(g) / gdot0,
-                eta_r=eta.mean(), eta_r_err=sem(eta), f=f[keep].mean(), Z_frictional=z[keep].mean(),
-                strain=strain[-1])
+                eta_r=eta.mean(), eta_r_err=sem(eta), f=window.mean(), Z_frictional=z[keep].mean(),
+                strain=strain[-1], rate_cv=gdot[keep].std() / gdot[keep].mean(),
+                f_p5=np.percentile(window, 5), f_p95=np.percentile(window, 95),
+                episodes=rises / (strain[-1] - strain[keep][0]))
 
 
 def combine(rows):
@@ -127,8 +135,10 @@ def combine(rows):
             row[key] = values.mean()
             row[key + "_err"] = (values.std(ddof=1) / math.sqrt(len(values)) if len(values) > 1
                                  else float(items[0][key + "_err"]))
-        for key in ("f", "Z_frictional", "strain"):
-            row[key] = float(np.mean([float(r[key]) for r in items]))
+        # the fluctuations: older CSVs lack them
+        for key in ("f", "Z_frictional", "strain") + FLUCTUATIONS:
+            if all(r.get(key) not in (None, "") for r in items):
+                row[key] = float(np.mean([float(r[key]) for r in items]))
         row["min_strain"] = min(float(r["strain"]) for r in items)
         out.append(row)
     return out
@@ -152,6 +162,28 @@ def decreasing_branch(rows, resolved=3.0):
             if best is None or errors > best[0]:
                 best = (errors, a, b)
     return None if best is None else best + (best[0] >= resolved,)
+
+
+def markdown_table(rows):
+    """The imposed-stress states of combined rows (combine()) as a Markdown table: the means
+    over packings with their errors, and the fluctuations in time where the CSV has them."""
+    g = lambda x, n=3: f"{float(x):.{n}g}"    # noqa: E731
+    head = ["imposed sigma_xy/P*", "packings", "sigma_xy/P*", "gdot/gdot_0", "eta_r", "f", "Z_fr",
+            "rate CV", "f (5-95 %)", "episodes per strain", "min strain"]
+    lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
+    for r in rows:
+        if r["control"] != "stress":
+            continue
+        has = all(k in r for k in FLUCTUATIONS)
+        cells = [g(r["imposed"]), str(r["seeds"]), f"{g(r['sigma_hat'])} ± {g(r['sigma_hat_err'], 2)}",
+                 f"{float(r['rate_hat']):.4f} ± {g(r['rate_hat_err'], 2)}",
+                 f"{float(r['eta_r']):.0f} ± {g(r['eta_r_err'], 2)}", f"{float(r['f']):.2f}",
+                 f"{float(r['Z_frictional']):.2f}",
+                 f"{r['rate_cv']:.2f}" if has else "",
+                 f"{r['f_p5']:.2f}-{r['f_p95']:.2f}" if has else "",
+                 f"{r['episodes']:.1f}" if has else "", f"{float(r['min_strain']):.1f}"]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
 
 
 def write_csv(rows, path):

@@ -2,14 +2,16 @@
 # SPDX-License-Identifier: GPL-2.0-only
 # The stress-control sweep's analysis (examples/stress_control/sweep.py): packings combined
 # into a mean and the standard error of their spread, and the decreasing-branch verdict of
-# the S-curve figure (the fall of the rate with rising stress, in standard errors), on
-# states whose answers are worked out by hand; the controller settings of a config reach
-# the command line of its runs.
+# the S-curve figure (the fall of the rate with rising stress, in standard errors), the
+# fluctuations in time of one run (a switching state written by hand), on states whose
+# answers are worked out by hand; the controller settings of a config reach the command
+# line of its runs.
 #   usage: test_stress_sweep.py <examples/stress_control folder>
 
 import math
 import os
 import sys
+import tempfile
 
 sys.path.insert(0, os.path.abspath(sys.argv[1]))
 import sweep  # noqa: E402
@@ -56,6 +58,40 @@ def test_decreasing_branch():
     assert sweep.decreasing_branch(list(reversed(rising))) is None
 
 
+def test_analyse_fluctuations():
+    """A run that switches: 39 samples at strain 0.25 .. 9.75; from strain 5 on, frictional
+    (f 0.9, gdot 1) for 2 samples then frictionless (f 0.1, gdot 3) for 2. The window
+    (strain >= 4.875: samples 20-39) starts frictional and ends frictionless: 4 rises of f
+    through 1/2 (at samples 24, 28, 32, 36; 5 falls, 5 frictional stretches) over strain
+    9.75 - 5 = 4.75, gdot 1 and 3 ten times each (CV 1/2), f at its two levels 10 times each."""
+    with tempfile.TemporaryDirectory() as rundir:
+        with open(os.path.join(rundir, "log.lammps"), "w") as log:
+            log.write("stress control: phi = 0.57, F_CL = 3, gdot_0 = 0.63662, P* = 3\n")
+        with open(os.path.join(rundir, "stress_1.dat"), "w") as dat:
+            dat.write("# Time-averaged data for fix series\n# step strain gdot sigma_xy f Z_frictional\n")
+            for i in range(1, 40):
+                frictional = i < 20 or (i - 20) % 4 in (0, 1)
+                dat.write(f"{1000 * i} {0.25 * i} {1.0 if frictional else 3.0} 3.0 "
+                          f"{0.9 if frictional else 0.1} 2.0\n")
+        r = sweep.analyse(rundir, "stress")
+    assert abs(r["rate_cv"] - 0.5) < 1e-12, r["rate_cv"]
+    assert abs(r["episodes"] - 4 / 4.75) < 1e-12, r["episodes"]
+    assert abs(r["f_p5"] - 0.1) < 1e-12 and abs(r["f_p95"] - 0.9) < 1e-12, r
+    assert abs(r["f"] - 0.5) < 1e-12 and r["strain"] == 9.75, r
+    assert abs(r["rate_hat"] - 2.0 / (3.0 / (1.5 * math.pi))) < 1e-12, r["rate_hat"]
+    # packings combined: the means of their fluctuations
+    rows = [dict(control="stress", phi=0.57, imposed=1.0, seed=s, sigma_hat=1, sigma_hat_err=0,
+                 rate_hat=0.01, rate_hat_err=0, eta_r=1, eta_r_err=0, f=0.5, Z_frictional=2,
+                 strain=10, rate_cv=0.5, f_p5=0.1 * s, f_p95=0.9, episodes=s) for s in (1, 2, 3)]
+    one, = sweep.combine(rows)
+    assert abs(one["episodes"] - 2.0) < 1e-15 and abs(one["f_p5"] - 0.2) < 1e-15, one
+    assert "| 1 | 3 |" in sweep.markdown_table([one]) and "0.20-0.90 | 2.0 |" in sweep.markdown_table([one])
+    # a CSV written before these columns: combined without them, the table leaves them blank
+    old, = sweep.combine([{k: v for k, v in r.items() if k not in sweep.FLUCTUATIONS} for r in rows])
+    assert not any(k in old for k in sweep.FLUCTUATIONS), old
+    assert "| 0.50 | 2.00 |  |  |  | 10.0 |" in sweep.markdown_table([old]), sweep.markdown_table([old])
+
+
 def test_points_pass_the_controller_settings():
     config = dict(N=1000, phi=0.57, seeds=[1, 2], strain=40, dt=2e-4, min_strain=10, gain=80,
                   average=0.003125, stress=[dict(value=1, etar0=280)])
@@ -73,4 +109,5 @@ if __name__ == "__main__":
     test_points_pass_the_controller_settings()
     test_combine()
     test_decreasing_branch()
-    print("stress-control sweep analysis: combine and decreasing_branch as worked out")
+    test_analyse_fluctuations()
+    print("stress-control sweep analysis: combine, decreasing_branch and the fluctuations as worked out")

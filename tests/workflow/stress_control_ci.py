@@ -2,12 +2,14 @@
 # SPDX-License-Identifier: GPL-2.0-only
 # The stress-control sweep's workflow (examples/stress_control/Snakefile) at its CI size
 # (config/ci.yaml: one imposed-stress and one imposed-rate point, N = 300, strain 0.1),
-# in a temporary folder: the CSV has sweep.csv's columns and one row per point, the
+# in a temporary folder: the CSV has sweep.py's columns (of which the committed sweep CSVs,
+# older than its fluctuation columns, have the leading ones) and one row per point, the
 # imposed stress roughly held and the imposed rate exact; the PNG and provenance exist; a second
 # invocation reruns nothing.
 #   usage: stress_control_ci.py --lmp LMP --plugin PLUGIN --model LUBECLM_MODEL
 import argparse
 import csv
+import glob
 import os
 import subprocess
 import sys
@@ -35,11 +37,15 @@ def main():
                 sys.exit(f"snakemake failed:\n{out}")
             if attempt == 2 and "Nothing to be done" not in out:
                 sys.exit(f"the second invocation ran jobs:\n{out}")
-        with open(os.path.join(SC, "sweep.csv")) as f:
-            header = next(csv.reader(f))
+        sys.path.insert(0, SC)
+        import sweep
+        for committed in glob.glob(os.path.join(SC, "*.csv")):
+            with open(committed) as f:
+                header = next(csv.reader(f))
+            assert header == sweep.COLUMNS[:len(header)], (committed, header)
         with open(os.path.join(work, "sweep_ci.csv")) as f:
             rows = list(csv.DictReader(f))
-        assert list(rows[0]) == header, (list(rows[0]), header)
+        assert list(rows[0]) == sweep.COLUMNS, (list(rows[0]), sweep.COLUMNS)
         assert [r["control"] for r in rows] == ["stress", "rate"], rows
         stress, rate = rows
         # imposed sigma_xy/P* = 2 (held to a factor 2 in so short a start-up) and imposed
