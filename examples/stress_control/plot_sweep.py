@@ -117,18 +117,8 @@ def main():
     ax1.set_ylim(1e-3, 10)
     ax1.legend(fontsize=8)
     ax1.set_title(f"phi = {args.phi}")
-    branch = sweep.decreasing_branch(rows)
-    if branch:
-        errors, a, b, resolved = branch
-        state = "resolved" if resolved else "not resolved"
-        print("decreasing branch (%s): gdot/gdot_0 %.4g +- %.2g at sigma_xy/P* %.3g -> %.4g +- %.2g "
-              "at %.3g, a fall of %.1f standard errors"
-              % (state, float(a["rate_hat"]), float(a["rate_hat_err"]), float(a["sigma_hat"]),
-                 float(b["rate_hat"]), float(b["rate_hat_err"]), float(b["sigma_hat"]), errors))
-        title = "%.1f standard errors (%s)" % (errors, state)
-    else:
-        print("no decreasing branch: the rate rises with the stress at every state")
-        title = "none"
+    sentence, title = sweep.verdict(sweep.decreasing_branch(rows))
+    print(sentence)
     ax2.set_title("rate falling with rising stress: " + title, fontsize=9)
     if args.table:
         print(sweep.markdown_table(rows))

@@ -22,10 +22,12 @@ gain, average (the stress controller's k and gamma_a, defaults 20 and 0.0125).
 
     sweep.py --config config/phi0.56.yaml      # lists the points
     sweep.py --analyse RUNDIR                  # the averages of one finished run
+    sweep.py --table runs_scurve_phi0.58       # the finished runs of a sweep, packings combined
 """
 import argparse
 import csv
 import glob
+import json
 import math
 import os
 
@@ -107,15 +109,18 @@ def analyse(rundir, control):
     blocks = np.array_split(np.flatnonzero(keep), 5)
     g = np.array([gdot[b].mean() for b in blocks])
     s = np.array([sigma[b].mean() for b in blocks])
-    eta = s / g    # eta_f = 1
     sem = lambda a: a.std(ddof=1) / math.sqrt(len(a))    # noqa: E731
     fcl = fcl_of(rundir, control)
     gdot0 = fcl / (1.5 * math.pi)
     window = f[keep]
+    # eta_r = <sigma_xy> / (eta_f <gdot>), eta_f = 1: a rheometer's viscosity, also of a state
+    # that stalls and flows in turn (a mean of ratios would weigh the stalls without bound)
+    eta = s.mean() / g.mean()
     rises = np.count_nonzero((window[1:] > 0.5) & (window[:-1] <= 0.5))
     return dict(sigma_hat=s.mean() / fcl, sigma_hat_err=sem(s) / fcl,
                 rate_hat=g.mean() / gdot0, rate_hat_err=sem(g) / gdot0,
-                eta_r=eta.mean(), eta_r_err=sem(eta), f=window.mean(), Z_frictional=z[keep].mean(),
+                eta_r=eta, eta_r_err=eta * math.hypot(sem(s) / s.mean(), sem(g) / g.mean()),
+                f=window.mean(), Z_frictional=z[keep].mean(),
                 strain=strain[-1], rate_cv=gdot[keep].std() / gdot[keep].mean(),
                 f_p5=np.percentile(window, 5), f_p95=np.percentile(window, 95),
                 episodes=rises / (strain[-1] - strain[keep][0]))
@@ -164,6 +169,31 @@ def decreasing_branch(rows, resolved=3.0):
     return None if best is None else best + (best[0] >= resolved,)
 
 
+def verdict(branch):
+    """decreasing_branch()'s answer in words: (sentence, short form for a figure title)."""
+    if not branch:
+        return "no decreasing branch: the rate rises with the stress at every state", "none"
+    errors, a, b, resolved = branch
+    state = "resolved" if resolved else "not resolved"
+    return ("decreasing branch (%s): gdot/gdot_0 %.4g +- %.2g at sigma_xy/P* %.3g -> %.4g +- %.2g "
+            "at %.3g, a fall of %.1f standard errors"
+            % (state, float(a["rate_hat"]), float(a["rate_hat_err"]), float(a["sigma_hat"]),
+               float(b["rate_hat"]), float(b["rate_hat_err"]), float(b["sigma_hat"]), errors),
+            "%.1f standard errors (%s)" % (errors, state))
+
+
+def finished_rows(runs):
+    """One row per finished run (done.json) of a sweep's run folder, e.g. runs_scurve_phi0.58:
+    the CSV rows of a sweep that is still going."""
+    rows = []
+    for done in sorted(glob.glob(os.path.join(runs, "*", "done.json"))):
+        with open(done) as f:
+            p = json.load(f)["point"]
+        rows.append(dict(control=p["control"], phi=p["phi"], imposed=p["value"], seed=p["seed"],
+                         **analyse(os.path.dirname(done), p["control"])))
+    return rows
+
+
 def markdown_table(rows):
     """The imposed-stress states of combined rows (combine()) as a Markdown table: the means
     over packings with their errors, and the fluctuations in time where the CSV has them."""
@@ -200,7 +230,13 @@ def main():
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--config", default=os.path.join(HERE, "config", "phi0.56.yaml"))
     p.add_argument("--analyse", metavar="RUNDIR")
+    p.add_argument("--table", metavar="RUNS", help="a sweep's run folder: its finished runs")
     args = p.parse_args()
+    if args.table:
+        rows = combine(finished_rows(args.table))
+        print(markdown_table(rows))
+        print(verdict(decreasing_branch(rows))[0])
+        return
     if args.analyse:
         control = os.path.basename(os.path.normpath(args.analyse)).split("_")[0]
         for k, v in analyse(args.analyse, control).items():

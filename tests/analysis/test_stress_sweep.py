@@ -3,11 +3,13 @@
 # The stress-control sweep's analysis (examples/stress_control/sweep.py): packings combined
 # into a mean and the standard error of their spread, and the decreasing-branch verdict of
 # the S-curve figure (the fall of the rate with rising stress, in standard errors), the
-# fluctuations in time of one run (a switching state written by hand), on states whose
+# fluctuations in time of one run and its viscosity <sigma>/<gdot> (a switching and a
+# stalling run written by hand), on states whose
 # answers are worked out by hand; the controller settings of a config reach the command
 # line of its runs.
 #   usage: test_stress_sweep.py <examples/stress_control folder>
 
+import json
 import math
 import os
 import sys
@@ -58,27 +60,63 @@ def test_decreasing_branch():
     assert sweep.decreasing_branch(list(reversed(rising))) is None
 
 
+def write_run(rundir, samples):
+    """A hand-made run at F_CL = 3: samples (strain, gdot, sigma_xy, f)."""
+    os.makedirs(rundir, exist_ok=True)
+    with open(os.path.join(rundir, "log.lammps"), "w") as log:
+        log.write("stress control: phi = 0.57, F_CL = 3, gdot_0 = 0.63662, P* = 3\n")
+    with open(os.path.join(rundir, "stress_1.dat"), "w") as dat:
+        dat.write("# Time-averaged data for fix series\n# step strain gdot sigma_xy f Z_frictional\n")
+        for i, (strain, gdot, sigma, f) in enumerate(samples):
+            dat.write(f"{1000 * (i + 1)} {strain} {gdot} {sigma} {f} 2.0\n")
+
+
+def analysed_run(samples):
+    with tempfile.TemporaryDirectory() as rundir:
+        write_run(rundir, samples)
+        return sweep.analyse(rundir, "stress")
+
+
+def test_finished_rows():
+    """A sweep still going: of its run folders, those with done.json are rows, by their point."""
+    steady = [(0.25 * i, 1.0, 3.0, 0.9) for i in range(1, 40)]
+    with tempfile.TemporaryDirectory() as runs:
+        for seed in (1, 2, 3):
+            write_run(os.path.join(runs, f"stress_1_seed{seed}"), steady)
+            if seed != 2:    # seed 2 still running
+                with open(os.path.join(runs, f"stress_1_seed{seed}", "done.json"), "w") as f:
+                    json.dump(dict(point=dict(control="stress", phi=0.57, value=1.0, seed=seed)), f)
+        rows = sweep.finished_rows(runs)
+    assert [r["seed"] for r in rows] == [1, 3] and rows[0]["imposed"] == 1.0, rows
+    assert abs(rows[1]["eta_r"] - 3.0) < 1e-12, rows[1]
+    one, = sweep.combine(rows)
+    assert one["seeds"] == 2, one
+
+
 def test_analyse_fluctuations():
     """A run that switches: 39 samples at strain 0.25 .. 9.75; from strain 5 on, frictional
     (f 0.9, gdot 1) for 2 samples then frictionless (f 0.1, gdot 3) for 2. The window
     (strain >= 4.875: samples 20-39) starts frictional and ends frictionless: 4 rises of f
     through 1/2 (at samples 24, 28, 32, 36; 5 falls, 5 frictional stretches) over strain
     9.75 - 5 = 4.75, gdot 1 and 3 ten times each (CV 1/2), f at its two levels 10 times each."""
-    with tempfile.TemporaryDirectory() as rundir:
-        with open(os.path.join(rundir, "log.lammps"), "w") as log:
-            log.write("stress control: phi = 0.57, F_CL = 3, gdot_0 = 0.63662, P* = 3\n")
-        with open(os.path.join(rundir, "stress_1.dat"), "w") as dat:
-            dat.write("# Time-averaged data for fix series\n# step strain gdot sigma_xy f Z_frictional\n")
-            for i in range(1, 40):
-                frictional = i < 20 or (i - 20) % 4 in (0, 1)
-                dat.write(f"{1000 * i} {0.25 * i} {1.0 if frictional else 3.0} 3.0 "
-                          f"{0.9 if frictional else 0.1} 2.0\n")
-        r = sweep.analyse(rundir, "stress")
+    switching = [(0.25 * i, 1.0, 3.0, 0.9) if i < 20 or (i - 20) % 4 in (0, 1) else
+                 (0.25 * i, 3.0, 3.0, 0.1) for i in range(1, 40)]
+    r = analysed_run(switching)
     assert abs(r["rate_cv"] - 0.5) < 1e-12, r["rate_cv"]
     assert abs(r["episodes"] - 4 / 4.75) < 1e-12, r["episodes"]
     assert abs(r["f_p5"] - 0.1) < 1e-12 and abs(r["f_p95"] - 0.9) < 1e-12, r
     assert abs(r["f"] - 0.5) < 1e-12 and r["strain"] == 9.75, r
     assert abs(r["rate_hat"] - 2.0 / (3.0 / (1.5 * math.pi))) < 1e-12, r["rate_hat"]
+    # a run that stalls: its 5 blocks (4 samples each) of the window at gdot 0.1, 1, 1, 1, 1.9
+    # under sigma_xy 3: eta_r = <sigma>/<gdot> = 3 (a mean of the block ratios would give 8.1),
+    # and its error that of <gdot> relative to it (sigma is constant): block means 1 -+ 0.9,
+    # 1, 1, 1, standard error sqrt(1.62 / 4 / 5) on a mean of 1
+    stalling = [(0.25 * i, 1.0, 3.0, 0.9) for i in range(1, 20)]
+    stalling += [(0.25 * i, (0.1, 1.0, 1.0, 1.0, 1.9)[(i - 20) // 4], 3.0, 0.9) for i in range(20, 40)]
+    r = analysed_run(stalling)
+    assert abs(r["eta_r"] - 3.0) < 1e-12, r["eta_r"]
+    sem_g = math.sqrt((0.81 + 0.81) / 4.0 / 5.0)
+    assert abs(r["eta_r_err"] - 3.0 * sem_g) < 1e-12, (r["eta_r_err"], 3.0 * sem_g)
     # packings combined: the means of their fluctuations
     rows = [dict(control="stress", phi=0.57, imposed=1.0, seed=s, sigma_hat=1, sigma_hat_err=0,
                  rate_hat=0.01, rate_hat_err=0, eta_r=1, eta_r_err=0, f=0.5, Z_frictional=2,
@@ -110,4 +148,5 @@ if __name__ == "__main__":
     test_combine()
     test_decreasing_branch()
     test_analyse_fluctuations()
+    test_finished_rows()
     print("stress-control sweep analysis: combine, decreasing_branch and the fluctuations as worked out")
