@@ -14,8 +14,9 @@ contacts), Z_frictional, strain (total), and the fluctuations in time over the s
 window: rate_cv (standard deviation of gdot over its mean), f_p5 and f_p95 (percentiles of
 f) and episodes (frictional episodes per unit strain: rises of f through 1/2). A state that
 switches between the frictionless and the frictional branch shows rate_cv ~ 1, f_p5 ~ 0,
-f_p95 ~ 1. Errors: standard error of the mean of 5 blocks of the averaged window. A sweep over several packings (config `seeds`) has one row per
-run; combine() gives the mean over packings with the standard error of their spread.
+f_p95 ~ 1. eta_r = <sigma_xy>/(eta_f <gdot>) over the window. Errors: standard error of the
+mean of 5 blocks of the window. A sweep over several packings (config `seeds`) has one row
+per run; combine() gives the mean over packings with the standard error of their spread.
 Config keys beyond the points: kn (contact stiffness, default 1e4), dt (default 1e-4),
 min_strain (> 0: every run shears this far in real strain, `strain` then caps its steps) and
 gain, average (the stress controller's k and gamma_a, defaults 20 and 0.0125).
@@ -182,15 +183,19 @@ def verdict(branch):
             "%.1f standard errors (%s)" % (errors, state))
 
 
+def row_of(point, rundir):
+    """The CSV row of one finished run of a point (points_of())."""
+    return dict(control=point["control"], phi=point["phi"], imposed=point["value"], seed=point["seed"],
+                **{k: float(v) for k, v in analyse(rundir, point["control"]).items()})
+
+
 def finished_rows(runs):
     """One row per finished run (done.json) of a sweep's run folder, e.g. runs_scurve_phi0.58:
     the CSV rows of a sweep that is still going."""
     rows = []
     for done in sorted(glob.glob(os.path.join(runs, "*", "done.json"))):
         with open(done) as f:
-            p = json.load(f)["point"]
-        rows.append(dict(control=p["control"], phi=p["phi"], imposed=p["value"], seed=p["seed"],
-                         **analyse(os.path.dirname(done), p["control"])))
+            rows.append(row_of(json.load(f)["point"], os.path.dirname(done)))
     return rows
 
 
