@@ -1,12 +1,11 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-2.0-only
-# The stress-control sweep's analysis (examples/stress_control/sweep.py): packings combined
-# into a mean and the standard error of their spread, and the decreasing-branch verdict of
-# the S-curve figure (the fall of the rate with rising stress, in standard errors), the
-# fluctuations in time of one run and its viscosity <sigma>/<gdot> (a switching and a
-# stalling run written by hand), on states whose
-# answers are worked out by hand; the controller settings of a config reach the command
-# line of its runs.
+# The stress-control sweep's analysis (examples/stress_control/sweep.py), on states and runs
+# written by hand, whose answers are worked out by hand: packings combined into a mean and
+# the standard error of their spread; the decreasing-branch verdict of the S-curve figure
+# (the fall of the rate with rising stress, in standard errors); the fluctuations in time
+# of one run and its viscosity <sigma>/<gdot> (a switching and a stalling run); the rows of
+# a sweep still going; the controller settings of a config on the command line of its runs.
 #   usage: test_stress_sweep.py <examples/stress_control folder>
 
 import json
