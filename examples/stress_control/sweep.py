@@ -113,7 +113,7 @@ def analyse(rundir, control):
     sem = lambda a: a.std(ddof=1) / math.sqrt(len(a))    # noqa: E731
     fcl = fcl_of(rundir, control)
     gdot0 = fcl / (1.5 * math.pi)
-    window = f[keep]
+    window, rates = f[keep], gdot[keep]
     # eta_r = <sigma_xy> / (eta_f <gdot>), eta_f = 1: a rheometer's viscosity, also of a state
     # that stalls and flows in turn (a mean of ratios would weigh the stalls without bound)
     eta = s.mean() / g.mean()
@@ -122,7 +122,7 @@ def analyse(rundir, control):
                 rate_hat=g.mean() / gdot0, rate_hat_err=sem(g) / gdot0,
                 eta_r=eta, eta_r_err=eta * math.hypot(sem(s) / s.mean(), sem(g) / g.mean()),
                 f=window.mean(), Z_frictional=z[keep].mean(),
-                strain=strain[-1], rate_cv=gdot[keep].std() / gdot[keep].mean(),
+                strain=strain[-1], rate_cv=rates.std() / rates.mean(),
                 f_p5=np.percentile(window, 5), f_p95=np.percentile(window, 95),
                 episodes=rises / (strain[-1] - strain[keep][0]))
 
