@@ -4,8 +4,9 @@
 # written by hand, whose answers are worked out by hand: packings combined into a mean and
 # the standard error of their spread; the decreasing-branch verdict of the S-curve figure
 # (the fall of the rate with rising stress, in standard errors); the fluctuations in time
-# of one run and its viscosity <sigma>/<gdot> (a switching and a stalling run); the rows of
-# a sweep still going; the controller settings of a config on the command line of its runs.
+# of one (switching) run, the viscosity <sigma>/<gdot> of a stalling one, the fluctuations of
+# packings combined; the rows of a sweep still going; the controller settings of a config on
+# the command line of its runs.
 #   usage: test_stress_sweep.py <examples/stress_control folder>
 
 import json
@@ -106,24 +107,30 @@ def test_analyse_fluctuations():
     assert abs(r["f_p5"] - 0.1) < 1e-12 and abs(r["f_p95"] - 0.9) < 1e-12, r
     assert abs(r["f"] - 0.5) < 1e-12 and r["strain"] == 9.75, r
     assert abs(r["rate_hat"] - 2.0 / (3.0 / (1.5 * math.pi))) < 1e-12, r["rate_hat"]
-    # a run that stalls: its 5 blocks (4 samples each) of the window at gdot 0.1, 1, 1, 1, 1.9
-    # under sigma_xy 3: eta_r = <sigma>/<gdot> = 3 (a mean of the block ratios would give 8.1),
-    # and its error that of <gdot> relative to it (sigma is constant): block means 1 -+ 0.9,
-    # 1, 1, 1, standard error sqrt(1.62 / 4 / 5) on a mean of 1
+
+
+def test_viscosity_of_a_stalling_run():
+    """The 5 blocks (4 samples each) of the window at gdot 0.1, 1, 1, 1, 1.9 under sigma_xy 3:
+    eta_r = <sigma>/<gdot> = 3 (a mean of the block ratios would give 8.1), and its error that
+    of <gdot> relative to it (sigma is constant): block means 1 -+ 0.9, 1, 1, 1, standard error
+    sqrt(1.62 / 4 / 5) on a mean of 1."""
     stalling = [(0.25 * i, 1.0, 3.0, 0.9) for i in range(1, 20)]
     stalling += [(0.25 * i, (0.1, 1.0, 1.0, 1.0, 1.9)[(i - 20) // 4], 3.0, 0.9) for i in range(20, 40)]
     r = analysed_run(stalling)
     assert abs(r["eta_r"] - 3.0) < 1e-12, r["eta_r"]
     sem_g = math.sqrt((0.81 + 0.81) / 4.0 / 5.0)
     assert abs(r["eta_r_err"] - 3.0 * sem_g) < 1e-12, (r["eta_r_err"], 3.0 * sem_g)
-    # packings combined: the means of their fluctuations
+
+
+def test_combine_fluctuations():
+    """Packings combined: the means of their fluctuations, in the table; a CSV written before
+    the fluctuation columns is combined without them and the table leaves them blank."""
     rows = [dict(control="stress", phi=0.57, imposed=1.0, seed=s, sigma_hat=1, sigma_hat_err=0,
                  rate_hat=0.01, rate_hat_err=0, eta_r=1, eta_r_err=0, f=0.5, Z_frictional=2,
                  strain=10, rate_cv=0.5, f_p5=0.1 * s, f_p95=0.9, episodes=s) for s in (1, 2, 3)]
     one, = sweep.combine(rows)
     assert abs(one["episodes"] - 2.0) < 1e-15 and abs(one["f_p5"] - 0.2) < 1e-15, one
     assert "| 1 | 3 |" in sweep.markdown_table([one]) and "0.20-0.90 | 2.0 |" in sweep.markdown_table([one])
-    # a CSV written before these columns: combined without them, the table leaves them blank
     old, = sweep.combine([{k: v for k, v in r.items() if k not in sweep.FLUCTUATIONS} for r in rows])
     assert not any(k in old for k in sweep.FLUCTUATIONS), old
     assert "| 0.50 | 2.00 |  |  |  | 10.0 |" in sweep.markdown_table([old]), sweep.markdown_table([old])
@@ -147,5 +154,7 @@ if __name__ == "__main__":
     test_combine()
     test_decreasing_branch()
     test_analyse_fluctuations()
+    test_viscosity_of_a_stalling_run()
+    test_combine_fluctuations()
     test_finished_rows()
     print("stress-control sweep analysis: combine, decreasing_branch and the fluctuations as worked out")
