@@ -15,7 +15,7 @@ seeds: [1, 2, 3]
 kn: 1.0e5
 min_strain: 10
 dt: 2.0e-4                 # fix nve/sphere/clm: both limits unchanged from explicit 2e-5 (bench/timestep_scan.py)
-strain: 40                 # caps the steps (4e6): strain 40 at rate0 = 0.05, so that gdot down to rate0/4 reaches strain 10 (30 left sigma_xy/P* = 3, seed 1, at phi 0.57 at 9.7)
+strain: 60                 # caps the steps (6e6): strain 60 at rate0 = 0.05, so that gdot down to rate0/6 reaches strain 10 (40 left sigma_xy/P* = 10, seed 3, at 9.3; runs that reach strain 10 stop there, whatever the cap)
 # 3-30: guesses above the phi = 0.57 values (0.58 is at the frictional jamming point)
 stress:                    # etar0: expected eta_r, sets F_CL so that gdot ~ rate0 (St ~ 0.05)
   - {value: 0.03, etar0: 33}
