@@ -114,13 +114,14 @@ def analyse(rundir, control):
     fcl = fcl_of(rundir, control)
     gdot0 = fcl / (1.5 * math.pi)
     window, rates = f[keep], gdot[keep]
+    s_mean, s_err, g_mean, g_err = s.mean(), sem(s), g.mean(), sem(g)
     # eta_r = <sigma_xy> / (eta_f <gdot>), eta_f = 1: a rheometer's viscosity, also of a state
     # that stalls and flows in turn (a mean of ratios would weigh the stalls without bound)
-    eta = s.mean() / g.mean()
+    eta = s_mean / g_mean
     rises = np.count_nonzero((window[1:] > 0.5) & (window[:-1] <= 0.5))
-    return dict(sigma_hat=s.mean() / fcl, sigma_hat_err=sem(s) / fcl,
-                rate_hat=g.mean() / gdot0, rate_hat_err=sem(g) / gdot0,
-                eta_r=eta, eta_r_err=eta * math.hypot(sem(s) / s.mean(), sem(g) / g.mean()),
+    return dict(sigma_hat=s_mean / fcl, sigma_hat_err=s_err / fcl,
+                rate_hat=g_mean / gdot0, rate_hat_err=g_err / gdot0,
+                eta_r=eta, eta_r_err=eta * math.hypot(s_err / s_mean, g_err / g_mean),
                 f=window.mean(), Z_frictional=z[keep].mean(),
                 strain=strain[-1], rate_cv=rates.std() / rates.mean(),
                 f_p5=np.percentile(window, 5), f_p95=np.percentile(window, 95),
