@@ -130,7 +130,8 @@ def test_combine_fluctuations():
                  strain=10, rate_cv=0.5, f_p5=0.1 * s, f_p95=0.9, episodes=s) for s in (1, 2, 3)]
     one, = sweep.combine(rows)
     assert abs(one["episodes"] - 2.0) < 1e-15 and abs(one["f_p5"] - 0.2) < 1e-15, one
-    assert "| 1 | 3 |" in sweep.markdown_table([one]) and "0.20-0.90 | 2.0 |" in sweep.markdown_table([one])
+    table = sweep.markdown_table([one])
+    assert "| 1 | 3 |" in table and "0.20-0.90 | 2.0 |" in table, table
     old, = sweep.combine([{k: v for k, v in r.items() if k not in sweep.FLUCTUATIONS} for r in rows])
     assert not any(k in old for k in sweep.FLUCTUATIONS), old
     assert "| 0.50 | 2.00 |  |  |  | 10.0 |" in sweep.markdown_table([old]), sweep.markdown_table([old])
