@@ -101,6 +101,16 @@ def fcl_of(rundir, control):
     raise RuntimeError(f"no F_CL in {rundir}/log.lammps")
 
 
+def control_of(rundir):
+    """The control mode of a run, from its time series: in.stress_control writes
+    stress_<value>.dat at imposed stress and rate_<value>.dat at imposed rate."""
+    found = [c for c in ("stress", "rate") if glob.glob(os.path.join(rundir, f"{c}_*.dat"))]
+    if len(found) != 1:
+        raise RuntimeError(f"{rundir}: expected one stress_*.dat or rate_*.dat, found "
+                           f"{'both' if found else 'neither'}")
+    return found[0]
+
+
 def analyse(rundir, control):
     """Averages of one run over the second half of its strain."""
     path, = glob.glob(os.path.join(rundir, f"{control}_*.dat"))
@@ -244,8 +254,7 @@ def main():
         print(verdict(decreasing_branch(rows))[0])
         return
     if args.analyse:
-        control = os.path.basename(os.path.normpath(args.analyse)).split("_")[0]
-        for k, v in analyse(args.analyse, control).items():
+        for k, v in analyse(args.analyse, control_of(args.analyse)).items():
             print(f"{k:14s} {v:.6g}")
         return
     with open(args.config) as f:

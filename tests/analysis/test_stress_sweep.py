@@ -6,7 +6,7 @@
 # (the fall of the rate with rising stress, in standard errors); the fluctuations in time
 # of one (switching) run, the viscosity <sigma>/<gdot> of a stalling one, the fluctuations of
 # packings combined; the rows of a sweep still going; the controller settings of a config on
-# the command line of its runs.
+# the command line of its runs; the control mode of a run folder, from its time series.
 #   usage: test_stress_sweep.py <examples/stress_control folder>
 
 import json
@@ -93,6 +93,26 @@ def test_finished_rows():
     assert one["seeds"] == 2, one
 
 
+def test_control_of_a_run():
+    """The control mode comes from the run's time series, whatever the folder is called;
+    a folder with neither series, or with both, is an error that names the folder."""
+    with tempfile.TemporaryDirectory() as top:
+        run = os.path.join(top, "rate_looking_name")
+        write_run(run, [(0.25 * i, 1.0, 3.0, 0.9) for i in range(1, 20)])
+        assert sweep.control_of(run) == "stress"
+        for name, files in (("empty", []), ("mixed", ["stress_1.dat", "rate_1.dat"])):
+            folder = os.path.join(top, name)
+            os.makedirs(folder)
+            for fname in files:
+                open(os.path.join(folder, fname), "w").close()
+            try:
+                sweep.control_of(folder)
+            except RuntimeError as e:
+                assert folder in str(e) and ("neither" if name == "empty" else "both") in str(e), e
+            else:
+                raise AssertionError(f"control_of accepted the folder {name}")
+
+
 def test_analyse_fluctuations():
     """A run that switches: 39 samples at strain 0.25 .. 9.75; from strain 5 on, frictional
     (f 0.9, gdot 1) for 2 samples then frictionless (f 0.1, gdot 3) for 2. The window
@@ -154,6 +174,7 @@ if __name__ == "__main__":
     test_points_pass_the_controller_settings()
     test_combine()
     test_decreasing_branch()
+    test_control_of_a_run()
     test_analyse_fluctuations()
     test_viscosity_of_a_stalling_run()
     test_combine_fluctuations()
