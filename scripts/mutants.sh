@@ -32,16 +32,24 @@ MUTANTS=(
   "no-flip-velocity-shift|$P/fix_flipv_clm.cpp|v[i][0] -= dy * h_rate[5] + dz * h_rate[4];|v[i][0] -= dz * h_rate[4];|fix flipv/clm: no Lees-Edwards velocity shift of the atoms a box flip re-images"
   "lfdem-as-clm|$P/contact_law.h|c.mu * (fn - c.fcl)|c.mu * fn|friction lfdem: the Coulomb limit of friction clm"
   "peratom-half-lost|$P/pair_lubricate_clm.cpp|vatom_part[j][6 * part + k] += 0.5 * v[k];|vatom_part[j][6 * part + k] += 0.0 * v[k];|stress/clm/atom: atom j of a pair does not get its half"
+  "implicit-product-j-sign|$P/lubrication_operator.h|for (int k = 0; k < 3; k++) yj[k] += f.fi[k];|for (int k = 0; k < 3; k++) yj[k] -= f.fi[k];|the implicit step's R u: sphere j gets the force of sphere i (not equal and opposite)"
+  "self-block-coupling-sign|$P/lubrication_law.h|sign * a * (sliding + sign * t * kappa * tilt);|sign * a * (sliding - sign * t * kappa * tilt);|the preconditioner's translation-rotation block with the tilt mode's sign flipped"
+  "implicit-spin-inertia|$P/fix_nve_sphere_clm.cpp|qi[k] = (k < 3 ? m : spin) * pi[k] + a * qi[k];|qi[k] = m * pi[k] + a * qi[k];|implicit full: the spins' mass block is the mass, not the moment of inertia"
+  "no-momentum-projection|$P/fix_nve_sphere_clm.cpp|if (igroup == 0) conserve_momentum(DOF);|(void) 0;|the implicit step's momentum left at the solver's residual"
+  "no-implicit-virial|$P/fix_nve_sphere_clm.cpp|if (pair->vflag_either) tally_implicit_virial<DOF>();|(void) 0;|the stress reports the lubrication of the step's start velocity, not the implicit force"
+  "normal-law-tangential|$P/lubrication_law.h|if (set != ResistanceSet::Normal) {|if (true) {|resistance normal keeps the tangential modes"
+  "radius-growth-unchecked|$P/pair_lubricate_clm.cpp|if (radius[i] > maxrad[type[i]])|if (false)|a sphere grown during a run (fix adapt) silently loses lubrication beyond the stale cut-off"
 )
 # the tests in this order, fastest first; a mutant's run stops at the first test that fails
 # (the one reported as catching it; later tests may catch it too)
-TESTS=(kernels pair_resistance stress_split two_sphere stock_reference computes errors
-       parameter_file invariants stress_control decomposition nonaffine vcorr sheared_rotation)
+TESTS=(kernels pair_resistance lubrication_operator stress_split two_sphere stock_reference
+       computes errors parameter_file implicit_step invariants stress_control decomposition
+       nonaffine vcorr sheared_rotation)
 
 # their programs (and the plugin they load): only these are built in the scratch folder
-TARGETS=(lubricateclmplugin test_kernels test_pair_resistance stress_split two_sphere
-         stock_reference computes errors parameter_file invariants stress_control decomposition
-         nonaffine vcorr sheared_rotation)
+TARGETS=(lubricateclmplugin test_kernels test_pair_resistance test_lubrication_operator
+         stress_split two_sphere stock_reference computes errors parameter_file implicit_step
+         invariants stress_control decomposition nonaffine vcorr sheared_rotation)
 
 want=("$@")
 tree=build-mutants/tree

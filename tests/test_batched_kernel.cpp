@@ -2,7 +2,7 @@
 // The batched pair loop (pair_style keyword kernel batched, the default) against the
 // scalar one (kernel scalar) on a dense sheared bidisperse packing, run under
 // mpirun -np 2: the same trajectory to round-off with explicit and implicit
-// integration (the squeeze sum of fix nve/sphere/clm), newton off, the /omp style,
+// integration (the pairs recorded for fix nve/sphere/clm), newton off, the /omp style,
 // 1 rank and 2, and spheres whose radii are not those of their type (the batched
 // loop does those pairs by the scalar law).
 //

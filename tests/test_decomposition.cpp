@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-only
 // Domain decomposition, run under mpirun -np 4 (oversubscribed on small machines):
 // 1, 2, 3 and 4 ranks, with processors grids that split the sheared (y) direction, give the
-// same sheared run (thermo and per-atom state) to round-off over 1000 steps; a box flip of
+// same sheared run (thermo and per-atom state) to round-off over 1000 steps, with the explicit
+// integrator and with the implicit step (to its tolerance, and with newton off); a box flip of
 // the tilted box keeps the contact history and the stress: the run with flips equals the
 // same run with flip no.
 
@@ -44,14 +45,15 @@ class PackingEnvironment : public ::testing::Environment {
 const auto *packing_environment = ::testing::AddGlobalTestEnvironment(new PackingEnvironment);
 
 // lubrication + frictional contacts (F_CL well below the typical normal force), sheared
-void set_up(LammpsSession &lmp, const std::string &processors, const std::string &flip)
+void set_up(LammpsSession &lmp, const std::string &processors, const std::string &flip,
+            const std::string &integrator = "nve/sphere")
 {
   lmp.run("units lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n" +
           processors + "\nread_data " + packing_data +
           "\npair_style lubricate/clm 1.0\npair_coeff * * 1.0e4 2857.0 1.0 0.05\n"
           "neighbor 0.1 bin\nneigh_modify delay 0 every 1 check yes\n"
           "velocity all ramp vx 0.0 $(" + std::to_string(erate) + "*ly) y 0.0 $(ly) sum yes\n"
-          "fix integrate all nve/sphere\n"
+          "fix integrate all " + integrator + "\n"
           "fix shear all deform 1 xy erate " + std::to_string(erate) + " remap v flip " + flip +
           "\ncompute s all stress/clm\ncompute c all contacts/clm\n" + SPRING_COMPUTES +
           "variable sxy equal c_s[2]\nvariable P equal c_s[1]\nvariable zfr equal c_c[2]\n"
@@ -87,14 +89,15 @@ int world_rank()
 
 // the 1000-step run on the first `nranks` ranks of the world with a processors grid;
 // the result is meaningful on world rank 0
-Trajectory decomposed(int nranks, const std::string &processors)
+Trajectory decomposed(int nranks, const std::string &processors,
+                      const std::string &integrator = "nve/sphere")
 {
   MPI_Comm comm;
   MPI_Comm_split(MPI_COMM_WORLD, world_rank() < nranks ? 0 : MPI_UNDEFINED, 0, &comm);
   Trajectory t;
   if (comm != MPI_COMM_NULL) {
     LammpsSession lmp(comm);
-    set_up(lmp, processors, "no");
+    set_up(lmp, processors, "no", integrator);
     t = shear_run(lmp, 10, 100);
     MPI_Comm_free(&comm);
   }
@@ -166,6 +169,41 @@ TEST(Decomposition, RankCountsAndGridsAgree)
                 reference.state.spring_force);
     EXPECT_GE(reference.state.frictional, 20.0);
     EXPECT_GT(reference.state.spring_force, 0.0);
+  }
+}
+
+// The implicit step (fix nve/sphere/clm) on 1, 2, 3 and 4 ranks and with newton off: the same
+// run to the solver's tolerance (1e-12 here) over 1000 steps, both implicit parts
+TEST(Decomposition, ImplicitStepRankCountsAgree)
+{
+  int nranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  ASSERT_GE(nranks, 4) << "run this test with mpirun -np 4";
+  for (const std::string part : {"normal", "full"}) {
+    const std::string integrator = "nve/sphere/clm tol 1e-12 implicit " + part;
+    const Trajectory reference = decomposed(1, "processors * * *", integrator);
+    const std::vector<Decomposition> cases =
+        part == "normal"
+            ? std::vector<Decomposition>{{2, "processors 1 2 1"}, {4, "processors 2 2 1"},
+                                         {4, "newton off"}}
+            : std::vector<Decomposition>{{3, "processors 3 1 1"}};
+    for (const Decomposition &d : cases) {
+      const Trajectory t = decomposed(d.ranks, d.processors, integrator);
+      if (world_rank() != 0) continue;
+      SCOPED_TRACE(part + ": " + std::to_string(d.ranks) + " ranks, " + d.processors);
+      ASSERT_EQ(t.thermo.size(), reference.thermo.size());
+      const double dthermo = thermo_difference(t, reference);
+      const double dx = max_relative_difference(t.state.x, reference.state.x);
+      const double dv = max_relative_difference(t.state.v, reference.state.v);
+      const double dw = max_relative_difference(t.state.omega, reference.state.omega);
+      std::printf("implicit %s, %d ranks, %-18s thermo %.2e  x %.2e  v %.2e  omega %.2e\n",
+                  part.c_str(), d.ranks, d.processors, dthermo, dx, dv, dw);
+      EXPECT_LT(dthermo, round_off);
+      EXPECT_LT(dx, round_off);
+      EXPECT_LT(dv, round_off);
+      EXPECT_LT(dw, round_off);
+      EXPECT_EQ(t.state.frictional, reference.state.frictional);
+    }
   }
 }
 

@@ -31,6 +31,11 @@ struct ErrorCase {
 class PairErrors : public ::testing::TestWithParam<ErrorCase> {};
 
 const std::string ok_style = "comm_modify vel yes\npair_style lubricate/clm 1.0\n";
+// the same with radii fix adapt may change
+const std::string dynamic_spheres =
+    "units lj\natom_style sphere 1\natom_modify map array\nregion box block -4 4 -4 4 -4 4\n"
+    "create_box 2 box\ncreate_atoms 1 single 0 0 0\ncreate_atoms 2 single 1.005 0 0\n"
+    "set group all diameter 1.0\nset group all density 1.0\nneighbor 0.3 bin\n";
 
 }    // namespace
 
@@ -81,7 +86,7 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"bad_friction", two_spheres, "pair_style lubricate/clm 1.0 friction coulomb",
                   "friction must be clm or lfdem"},
         ErrorCase{"bad_resistance", two_spheres, "pair_style lubricate/clm 1.0 resistance stokes",
-                  "resistance must be jo, seed or poly"},
+                  "resistance must be jo, normal, seed or poly"},
         ErrorCase{"coeff_count", two_spheres + ok_style, "pair_coeff * * 1000 500 1.0",
                   "takes 6 arguments, got 5"},
         ErrorCase{"coeff_extra", two_spheres + ok_style, "pair_coeff * * 1000 500 1.0 1.0 0.5",
@@ -129,6 +134,12 @@ INSTANTIATE_TEST_SUITE_P(
                   "newton off on\nrun 0",
                   "newton pair changed to off after the first run, but the contact history is "
                   "kept for newton pair on"},
+        ErrorCase{"radius_grew_during_run",
+                  dynamic_spheres + ok_style + "pair_coeff * * 1000 500 1 1\n"
+                  "fix integrate all nve/sphere\nvariable d equal 1.0+1e-3*step\n"
+                  "fix grow all adapt 1 atom diameter v_d\n",
+                  "run 5", "larger than the largest radius 0.5 of type 1 when the run started "
+                  "(fix adapt ... diameter?)"},
         ErrorCase{"deform_before_pair",
                   two_spheres + "change_box all triclinic\ncomm_modify vel yes\n"
                   "fix d all deform 1 xy erate 0.01 remap v\n",
@@ -166,6 +177,35 @@ TEST(PairNoNaN, DeepOverlapGivesFiniteForces)
           "pair_style lubricate/clm 1.0\npair_coeff * * 1000 500 1 1\nrun 0 post no");
   for (double f : lmp.gather("f", 3)) EXPECT_TRUE(std::isfinite(f));
   for (double t : lmp.gather("torque", 3)) EXPECT_TRUE(std::isfinite(t));
+}
+
+// A sphere that shrank since the run started (fix adapt ... diameter) keeps its lubrication:
+// the forces are those of the same spheres made at that size
+TEST(PairRadii, ShrunkSpheresKeepTheirLubrication)
+{
+  const std::string pair = "units lj\natom_style sphere 1\natom_modify map array\n"
+                           "region box block -4 4 -4 4 -4 4\ncreate_box 1 box\n"
+                           "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1.002 0.1 0\n"
+                           "set group all diameter 1.0\nset group all density 1.0\n"
+                           "neighbor 0.3 bin\ncomm_modify vel yes\n"
+                           "velocity all set 0.3 -0.2 0.1 sum no\nset atom 2 vx -0.4\n"
+                           "pair_style lubricate/clm 1.0\npair_coeff * * 1000 500 1 1\n"
+                           "fix integrate all nve/sphere\n";
+  std::vector<double> shrunk, made;
+  {
+    LammpsSession lmp;
+    lmp.run(pair + "variable d equal 0.996\nfix shrink all adapt 1 atom diameter v_d\n"
+            "run 0 post no");
+    EXPECT_NEAR(lmp.gather("radius", 1)[0], 0.498, 1e-12);
+    shrunk = lmp.gather("f", 3);
+  }
+  {
+    LammpsSession lmp;
+    lmp.run(pair + "set group all diameter 0.996\nset group all density 1.0\nrun 0 post no");
+    made = lmp.gather("f", 3);
+  }
+  EXPECT_GT(std::fabs(made[0]), 0.1);    // a lubricated pair (gap 0.0081, h_max 0.0249)
+  for (size_t k = 0; k < made.size(); k++) EXPECT_DOUBLE_EQ(shrunk[k], made[k]) << k;
 }
 
 // ------------------------------------------------------------- warnings

@@ -31,6 +31,9 @@
                     flagfld 0): per-sphere coefficients in the gap h/a_i, shear
                     force on the relative surface velocity s, pump torque Y11C
                     on omega_i - omega_j. F_ji != -F_ij for a_i != a_j.
+     Normal         (normal) the squeeze mode of JeffreyOnishi alone, the
+                    tangential and rotational resistances off (LF_DEM's
+                    lubrication_model normal): central pair forces.
 ------------------------------------------------------------------------- */
 
 #ifndef LUBECLM_LUBRICATION_LAW_H
@@ -45,7 +48,14 @@
 namespace LubeCLM {
 
 // the law (pair_style keyword resistance); the values are stored in restart files
-enum class ResistanceSet { JeffreyOnishi = 0, StockPoly = 1, Seed = 2 };
+enum class ResistanceSet { JeffreyOnishi = 0, StockPoly = 1, Seed = 2, Normal = 3 };
+
+// the laws written as the pair resistance (pair_forces_jo): JeffreyOnishi, and Normal, its
+// squeeze mode alone
+constexpr bool is_pair_resistance(ResistanceSet set)
+{
+  return set == ResistanceSet::JeffreyOnishi || set == ResistanceSet::Normal;
+}
 // pump coefficient of the Seed law (keyword pump)
 enum class PumpForm { KimKarrila, Seed };
 
@@ -196,8 +206,10 @@ inline ResistanceCoeffs resistance_coeffs(double ai, double aj, ResistanceSet se
   c.shared_gap = true;
   c.squeeze_i = c.squeeze_j = JeffreyOnishi::squeeze(s, p);
   c.shear_i = c.shear_j = JeffreyOnishi::shear(s, p);
-  c.sliding = JeffreyOnishi::sliding(s, p);
-  c.tilt = JeffreyOnishi::tilt(s, p);
+  if (set != ResistanceSet::Normal) {    // Normal: the squeeze mode only
+    c.sliding = JeffreyOnishi::sliding(s, p);
+    c.tilt = JeffreyOnishi::tilt(s, p);
+  }
   if (pump == PumpForm::KimKarrila) {
     c.pump_i = JeffreyOnishi::pump_kk(aj / ai);
     c.pump_j = JeffreyOnishi::pump_kk(ai / aj);
@@ -261,6 +273,13 @@ struct LubricationForces {
   double fi[3], fj[3], ti[3], tj[3], ftan_i[3];
 };
 
+// The squeeze mode of the pair resistance: the normal force on i (minus it on j) for the
+// normal relative velocity vn = (v_i - v_j).n; x the squeeze resistance (force per velocity)
+LUBECLM_ALWAYS_INLINE double squeeze_force(double x, double vn)
+{
+  return -x * vn;
+}
+
 // the Jeffrey-Onishi pair resistance (two tangential modes)
 LUBECLM_ALWAYS_INLINE LubricationForces pair_forces_jo(const ResistanceCoeffs &c, const Resistance &r,
                                         const double n[3], const double vij[3],
@@ -278,7 +297,7 @@ LUBECLM_ALWAYS_INLINE LubricationForces pair_forces_jo(const ResistanceCoeffs &c
   cross3(wdiff, n, wdiff_x_n);
   // the modes' tractions: A = C_s s, B = C_e e
   const double cs = drag * r.sliding, ce = drag * r.tilt;
-  const double fsq = -drag * r.squeeze_i * vn;
+  const double fsq = squeeze_force(drag * r.squeeze_i, vn);
   double A[3], B[3];
   LubricationForces out;
   for (int k = 0; k < 3; k++) {
@@ -297,6 +316,40 @@ LUBECLM_ALWAYS_INLINE LubricationForces pair_forces_jo(const ResistanceCoeffs &c
     out.tj[k] = aj * (n_x_A[k] - kappa * n_x_B[k]);
   }
   return out;
+}
+
+// The diagonal block of the pair resistance for one of its spheres (side_i: sphere i, else
+// sphere j): the 6x6 matrix d(-F, -T)/d(v, omega) of that sphere with the other one still,
+// added into block (lower triangle, rows v_x v_y v_z w_x w_y w_z: b[0]; b[1] b[2]; ...).
+// It follows from writing pair_forces_jo() as its three modes, F = -J^T C J U with
+//   squeeze  vn = +-n.v                       C = X (drag squeeze)
+//   sliding  s  = +-P v + a n x w             C = C_s
+//   tilt     e  = +-t P v +- kappa a n x w    C = C_e   (P = I - nn; + for i, - for j)
+// so that vv = X nn + (C_s + t^2 C_e) P, vw = +-a (C_s +- t kappa C_e) [n x],
+// ww = a^2 (C_s + kappa^2 C_e) P (tests/test_kernels.cpp checks it against pair_forces_jo).
+// The preconditioner of the implicit step; coefficients in force per velocity (drag included).
+inline void add_self_block_jo(const ResistanceCoeffs &c, double squeeze, double sliding,
+                              double tilt, const double n[3], bool side_i, double block[21])
+{
+  const double sign = side_i ? 1.0 : -1.0, a = side_i ? c.ai : c.aj;
+  const double t = c.tilt_t, kappa = c.kappa;
+  const double tangential = sliding + t * t * tilt;
+  const double coupling = sign * a * (sliding + sign * t * kappa * tilt);
+  const double spin = a * a * (sliding + kappa * kappa * tilt);
+  // [n x] as a matrix: w -> n x w
+  const double nx[3][3] = {{0.0, -n[2], n[1]}, {n[2], 0.0, -n[0]}, {-n[1], n[0], 0.0}};
+  double full[6][6];
+  for (int r = 0; r < 3; r++)
+    for (int k = 0; k < 3; k++) {
+      const double p = (r == k ? 1.0 : 0.0) - n[r] * n[k];
+      full[r][k] = squeeze * n[r] * n[k] + tangential * p;
+      full[3 + r][3 + k] = spin * p;
+      full[r][3 + k] = coupling * nx[r][k];
+      full[3 + k][r] = full[r][3 + k];
+    }
+  int m = 0;
+  for (int r = 0; r < 6; r++)
+    for (int k = 0; k <= r; k++) block[m++] += full[r][k];
 }
 
 // The Seed law (shear on v_t only) and the StockPoly law (shear on the
@@ -348,7 +401,7 @@ LUBECLM_ALWAYS_INLINE LubricationForces pair_forces(ResistanceSet law, const Res
                                      const double wi[3], const double wj[3], double drag,
                                      double spin)
 {
-  if (law == ResistanceSet::JeffreyOnishi) return pair_forces_jo(c, r, n, vij, wi, wj, drag);
+  if (is_pair_resistance(law)) return pair_forces_jo(c, r, n, vij, wi, wj, drag);
   return pair_forces_pump(c, r, law == ResistanceSet::StockPoly, n, vij, wi, wj, drag, spin);
 }
 

@@ -34,7 +34,7 @@ using MathConst::MY_PI;
 static constexpr double BIG = 1.0e300;
 static const char STYLE_NAME[] = "Pair style lubricate/clm";
 static const char STYLE_USAGE[] =
-    "pair_style lubricate/clm eta_f [hmin f] [hmax f] [resistance jo|seed|poly] [pump kk|seed] "
+    "pair_style lubricate/clm eta_f [hmin f] [hmax f] [resistance jo|normal|seed|poly] [pump kk|seed] "
     "[friction clm|lfdem] [kernel batched|scalar]";
 static const char COEFF_NAME[] = "Pair coeff lubricate/clm";
 static const char COEFF_USAGE[] = "pair_coeff I J kn kt mu F_CL";
@@ -68,8 +68,7 @@ PairLubricateCLM::PairLubricateCLM(LAMMPS *lmp) :
     resistance_set(ResistanceSet::JeffreyOnishi), pump_form(PumpForm::KimKarrila),
     friction_rule(FrictionRule::CLM), kn(nullptr), kt(nullptr), mu(nullptr), fcl(nullptr),
     atom_ntypes(0), dt(0.0), nmax_part(0), maxrad(nullptr), fix_history(nullptr), history_newton(-1), neighprev(0), overlap_seen(false),
-    overlap_warned(false), stable_dt_contact(0.0), stable_dt_lube(0.0), squeeze_wanted(false),
-    squeeze_self(nullptr), nmax_squeeze(0)
+    overlap_warned(false), stable_dt_contact(0.0), stable_dt_lube(0.0), pairs_wanted(false)
 {
   if (lmp->citeme) {
     lmp->citeme->add(cite_ness_sun);
@@ -104,7 +103,6 @@ PairLubricateCLM::~PairLubricateCLM()
   if (copymode) return;
   delete[] svector;
   memory->destroy(vatom_part);
-  memory->destroy(squeeze_self);
 
   if (!fix_history)
     modify->delete_fix(history_id + "_DUMMY");
@@ -186,68 +184,65 @@ double PairLubricateCLM::memory_usage()
 {
   return Pair::memory_usage() + packed.capacity() * sizeof(PackedAtom) +
       (vatom_part ? static_cast<double>(nmax_part) * 6 * NPARTS * sizeof(double) : 0.0) +
-      static_cast<double>(nmax_squeeze) * 6 * sizeof(double);
+      recorded_pairs_memory();
 }
 
 void PairLubricateCLM::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   clear_virial_parts();
-  clear_self_squeeze();
+  clear_recorded_pairs(1);
   reserve_packed();
   pack_atoms(0, atom->nlocal + atom->nghost);
+  check_radii();
   SerialSink sink;
   sink.set_arrays(atom->f, atom->torque);
-  sink.squeeze = squeeze_wanted ? squeeze_self : nullptr;
+  sink.pairs = pairs_wanted ? &recorded_pairs[0] : nullptr;
   sink.pair = this;
   eval(0, list->inum, sink);
-  sum_self_squeeze();
   if (sink.deep_overlap) overlap_seen = true;
   warn_overlaps();
 }
 
 /* ----------------------------------------------------------------------
-   the self resistance of fix nve/sphere/clm: 6 values per atom, the ghost
-   parts summed into their owners like forces
+   the lubricated pairs for fix nve/sphere/clm, one list per thread
 ------------------------------------------------------------------------- */
 
-void PairLubricateCLM::request_self_squeeze()
+void PairLubricateCLM::clear_recorded_pairs(int nthreads)
 {
-  squeeze_wanted = true;
-  comm_reverse = 6;    // read by Comm::init(), which runs after the fixes' init()
-}
-
-void PairLubricateCLM::clear_self_squeeze()
-{
-  if (!squeeze_wanted) return;
-  if (atom->nmax > nmax_squeeze) {
-    memory->destroy(squeeze_self);
-    nmax_squeeze = atom->nmax;
-    memory->create(squeeze_self, nmax_squeeze, 6, "pair:squeeze_self");
+  if (!pairs_wanted) {
+    recorded_pairs.clear();
+    return;
   }
-  const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++)
-    for (int k = 0; k < 6; k++) squeeze_self[i][k] = 0.0;
+  recorded_pairs.resize(nthreads);
+  for (auto &list_of_thread : recorded_pairs) list_of_thread.clear();
 }
 
-void PairLubricateCLM::sum_self_squeeze()
+double PairLubricateCLM::recorded_pairs_memory() const
 {
-  if (squeeze_wanted && force->newton_pair) comm->reverse_comm(this);
+  double bytes = 0.0;
+  for (const auto &list_of_thread : recorded_pairs) bytes += list_of_thread.memory();
+  return bytes;
 }
 
-int PairLubricateCLM::pack_reverse_comm(int n, int first, double *buf)
-{
-  int m = 0;
-  for (int i = first; i < first + n; i++)
-    for (int k = 0; k < 6; k++) buf[m++] = squeeze_self[i][k];
-  return m;
-}
+/* ----------------------------------------------------------------------
+   the cut-offs (init_one()) and the neighbour skin check (init_style()) are
+   those of the largest radius of each type at init: a sphere that grew since
+   (fix adapt ... diameter) would lose its lubrication beyond them, silently
+------------------------------------------------------------------------- */
 
-void PairLubricateCLM::unpack_reverse_comm(int n, int *list, double *buf)
+void PairLubricateCLM::check_radii()
 {
-  int m = 0;
-  for (int i = 0; i < n; i++)
-    for (int k = 0; k < 6; k++) squeeze_self[list[i]][k] += buf[m++];
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (radius[i] > maxrad[type[i]])
+      error->one(FLERR,
+                 "Pair style lubricate/clm: atom {} has radius {}, larger than the largest "
+                 "radius {} of type {} when the run started (fix adapt ... diameter?): the "
+                 "lubrication cut-offs are set at the start of a run; grow spheres between "
+                 "runs (run N, then run again)",
+                 atom->tag[i], radius[i], maxrad[type[i]], type[i]);
 }
 
 /* ----------------------------------------------------------------------
@@ -298,6 +293,13 @@ void PairLubricateCLM::tally_part(VirialPart part, int i, int j, int nlocal, int
     if (newton_pair || j < nlocal)
       for (int k = 0; k < 6; k++) vatom_part[j][6 * part + k] += 0.5 * v[k];
   }
+}
+
+void PairLubricateCLM::tally_fluid(int i, int j, const double f[3], const double del[3])
+{
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, f[0], f[1], f[2], del[0], del[1], del[2]);
+  tally_part(FLUID, i, j, nlocal, newton_pair, f, del);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -380,12 +382,15 @@ void PairLubricateCLM::settings(int narg, char **arg)
     } else if (key == "resistance") {
       if (val == "jo")
         resistance_set = ResistanceSet::JeffreyOnishi;
+      else if (val == "normal")
+        resistance_set = ResistanceSet::Normal;
       else if (val == "seed")
         resistance_set = ResistanceSet::Seed;
       else if (val == "poly")
         resistance_set = ResistanceSet::StockPoly;
       else
-        error->all(FLERR, "Pair style lubricate/clm: resistance must be jo, seed or poly, not {}",
+        error->all(FLERR,
+                   "Pair style lubricate/clm: resistance must be jo, normal, seed or poly, not {}",
                    val);
     } else if (key == "kernel") {
       if (val == "batched")
@@ -403,7 +408,9 @@ void PairLubricateCLM::settings(int narg, char **arg)
     error->all(FLERR,
                "Pair style lubricate/clm: keyword pump applies to 'resistance seed' only (resistance "
                "{} takes its rotational resistances from its own law)",
-               resistance_set == ResistanceSet::JeffreyOnishi ? "jo" : "poly");
+               resistance_set == ResistanceSet::JeffreyOnishi ? "jo"
+                   : resistance_set == ResistanceSet::Normal ? "normal"
+                                                              : "poly");
 
   if (hmin_factor <= 0.0)
     error->all(FLERR, "Pair style lubricate/clm: hmin = {} must be > 0", hmin_factor);
@@ -488,8 +495,7 @@ void PairLubricateCLM::coeff(int narg, char **arg)
 void PairLubricateCLM::init_style()
 {
   // asked for again by fix nve/sphere/clm's init() (after this one) as long as it exists
-  squeeze_wanted = false;
-  comm_reverse = 0;
+  pairs_wanted = false;
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR,
                "Pair style lubricate/clm requires per-atom radius, rmass, omega and torque "
@@ -775,6 +781,8 @@ std::string PairLubricateCLM::law_name() const
   switch (resistance_set) {
     case ResistanceSet::StockPoly:
       return "poly (stock lubricate/poly's law)";
+    case ResistanceSet::Normal:
+      return "normal (the squeeze mode of the Jeffrey-Onishi pair resistance alone)";
     case ResistanceSet::Seed:
       return fmt::format("seed (the paper's typeset law, pump {}: not dissipative, for "
                          "comparison only)",

@@ -19,6 +19,7 @@
 #include "contact_law.h"
 #include "lubeclm_inline.h"
 #include "lubrication_law.h"
+#include "lubrication_operator.h"
 
 namespace LAMMPS_NS {
 
@@ -74,14 +75,16 @@ class PairLubricateCLM : public Pair {
   }
   double fluid_viscosity() const { return eta; }
 
-  // The squeeze part of each sphere's self resistance: the sum over its lubricated pairs of
-  // X_ij n n^T (force per velocity, as xx yy zz xy xz yz), for owned atoms and summed over
-  // ranks. It is what fix nve/sphere/clm integrates implicitly; computed only once a fix has
-  // asked for it (init), on every force evaluation from then on.
-  void request_self_squeeze();
-  double **self_squeeze() const { return squeeze_self; }
-  int pack_reverse_comm(int, int, double *) override;
-  void unpack_reverse_comm(int, int *, double *) override;
+  // The lubricated pairs of the last force evaluation, as the implicit step of fix
+  // nve/sphere/clm applies them (lubrication_operator.h: the pair resistance, or its squeeze
+  // mode for resistance seed). Recorded only once a fix has asked for them (init), on every
+  // force evaluation from then on; one list per thread of the pair loop.
+  void request_lubricated_pairs() { pairs_wanted = true; }
+  const std::vector<LubeCLM::LubricatedPairs> &lubricated_pairs() const
+  {
+    return recorded_pairs;
+  }
+  LubeCLM::ResistanceSet law() const { return resistance_set; }
 
  protected:
   static constexpr int HISTORY_SIZE = 3;    // tangential spring displacement
@@ -148,11 +151,12 @@ class PairLubricateCLM : public Pair {
   void reserve_packed();                 // room for all owned and ghost atoms
   void pack_atoms(int from, int to);
 
-  bool squeeze_wanted;                   // a fix reads self_squeeze()
-  double **squeeze_self;                 // nmax_squeeze x 6
-  int nmax_squeeze;
-  void clear_self_squeeze();             // sized and zeroed for owned and ghost atoms
-  void sum_self_squeeze();               // ghost parts to their owners (newton on)
+  bool pairs_wanted;                     // a fix reads lubricated_pairs()
+  std::vector<LubeCLM::LubricatedPairs> recorded_pairs;
+  void clear_recorded_pairs(int nthreads);
+  double recorded_pairs_memory() const;
+  // radii are checked against maxrad every step: the cut-offs are set at init
+  void check_radii();
 
   void allocate();
   void clear_virial_parts();
@@ -204,16 +208,19 @@ class PairLubricateCLM : public Pair {
   using Pair::ev_tally_xyz;
   void tally_part(VirialPart part, int i, int j, int nlocal, int newton_pair, const double f[3],
                   const double del[3]);
+  // the virial of a lubrication force f (on i, minus it on j; del = x_i - x_j) that is not the
+  // force of the pair loop: the implicit step's part (fix nve/sphere/clm), on a step that
+  // tallies, into LAMMPS's virial and the fluid part
+  void tally_fluid(int i, int j, const double f[3], const double del[3]);
 
  protected:
   // 6 pi eta and 8 pi eta in force units (eta may change during a run: fix adapt)
   double drag_factor() const;
   double spin_factor() const;
-  // lubrication of one pair: forces and torques on i and on j, and the squeeze
-  // coefficient of each sphere (force per normal relative velocity)
+  // lubrication of one pair: forces and torques on i and on j, and the pair's resistances
   struct PairLubrication {
     LubeCLM::LubricationForces forces;
-    double squeeze_i, squeeze_j;
+    LubeCLM::Resistance resistance;
   };
   template <LubeCLM::ResistanceSet LAW>
   LUBECLM_ALWAYS_INLINE PairLubrication

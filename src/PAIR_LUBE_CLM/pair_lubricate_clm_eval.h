@@ -8,7 +8,7 @@
      sink.add(i, force, torque)
      sink.tally(i, j, nlocal, newton_pair, evdwl, fpair, del)      (ev_tally_xyz)
      sink.part(part, i, j, nlocal, newton_pair, f, del)            (virial split)
-     sink.add_squeeze(i, c, n)        c n n^T into the self resistance (when sink.squeeze)
+     sink.pairs->add(...)             the lubricated pairs for the implicit step (when wanted)
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_LUBRICATE_CLM_EVAL_H
@@ -38,7 +38,8 @@ struct Triple {
 // a thread's copy), and what the loop noticed
 struct ForceTorqueSink {
   Triple *f, *torque;           // rows of the (contiguous) force and torque arrays
-  double **squeeze = nullptr;   // self resistance xx yy zz xy xz yz (null: not wanted)
+  // the lubricated pairs for fix nve/sphere/clm (null: not wanted)
+  LubeCLM::LubricatedPairs *pairs = nullptr;
   bool deep_overlap = false;    // a contact deeper than OVERLAP_WARN d_ij was seen
   void set_arrays(double **force, double **tq)
   {
@@ -54,23 +55,22 @@ struct ForceTorqueSink {
     torque[i].y += ti[1];
     torque[i].z += ti[2];
   }
-  void add_squeeze(int i, double c, const double n[3])
-  {
-    double v[6];
-    squeeze_tensor(c, n, v);
-    for (int k = 0; k < 6; k++) squeeze[i][k] += v[k];
-  }
-  // c n n^T as xx yy zz xy xz yz
-  static void squeeze_tensor(double c, const double n[3], double v[6])
-  {
-    v[0] = c * n[0] * n[0];
-    v[1] = c * n[1] * n[1];
-    v[2] = c * n[2] * n[2];
-    v[3] = c * n[0] * n[1];
-    v[4] = c * n[0] * n[2];
-    v[5] = c * n[1] * n[2];
-  }
 };
+
+// The part of a pair's lubrication the implicit step takes (lubrication_operator.h): the
+// whole pair resistance of jo and normal, the squeeze mode of seed (its tangential law is not
+// a symmetric resistance), nothing of poly (fix nve/sphere/clm refuses it)
+template <LubeCLM::ResistanceSet LAW>
+inline void record_pair(LubeCLM::LubricatedPairs &pairs, int i, int j,
+                        const LubeCLM::Separation &sep, const LubeCLM::ResistanceCoeffs &c,
+                        const LubeCLM::Resistance &r, double drag)
+{
+  const double n[3] = {sep.del[0] * sep.rinv, sep.del[1] * sep.rinv, sep.del[2] * sep.rinv};
+  if (LubeCLM::is_pair_resistance(LAW))
+    pairs.add(i, j, n, sep.r, c, drag * r.squeeze_i, drag * r.sliding, drag * r.tilt);
+  else if (LAW == LubeCLM::ResistanceSet::Seed)
+    pairs.add(i, j, n, sep.r, c, drag * r.squeeze_i, 0.0, 0.0);
+}
 
 // v = del (x) f as xx yy zz xy xz yz (as in Pair::ev_tally_xyz()), then its
 // antisymmetric part xy-yx xz-zx yz-zy (zero for central forces; summed over
@@ -111,8 +111,7 @@ PairLubricateCLM::lubrication(const LubeCLM::Separation &sep, double radi, doubl
   const double heff = std::max(h, g.hmin);
   const LubeCLM::Resistance res = LubeCLM::resistance(g.coeffs, heff);
   const double n[3] = {sep.del[0] * sep.rinv, sep.del[1] * sep.rinv, sep.del[2] * sep.rinv};
-  return {LubeCLM::pair_forces(LAW, g.coeffs, res, n, vij, wi, wj, drag, spin),
-          drag * res.squeeze_i, drag * res.squeeze_j};
+  return {LubeCLM::pair_forces(LAW, g.coeffs, res, n, vij, wi, wj, drag, spin), res};
 }
 
 /* ----------------------------------------------------------------------
@@ -209,6 +208,7 @@ template <class Sink> void PairLubricateCLM::eval(int iifrom, int iito, Sink &si
   using LubeCLM::ResistanceSet;
   switch (resistance_set) {
     case ResistanceSet::JeffreyOnishi:
+    case ResistanceSet::Normal:    // the same loops: its tangential coefficients are zero
       if (evflag) return eval_pairs<true, ResistanceSet::JeffreyOnishi>(iifrom, iito, sink);
       if (kernel == Kernel::Batched) return eval_batched(iifrom, iito, sink);
       return eval_pairs<false, ResistanceSet::JeffreyOnishi>(iifrom, iito, sink);
@@ -268,7 +268,7 @@ void PairLubricateCLM::eval_pairs(int iifrom, int iito, Sink &sink)
       const int jtype = aj.type;
       LubeCLM::Separation &sep = p.sep;
       const double *del = sep.del;
-      const double r = sep.r, rinv = sep.rinv;
+      const double r = sep.r;
       const double vij[3] = {vi[0] - aj.v[0], vi[1] - aj.v[1], vi[2] - aj.v[2]};
       const double wj[3] = {omega[j].x, omega[j].y, omega[j].z};
 
@@ -289,11 +289,7 @@ void PairLubricateCLM::eval_pairs(int iifrom, int iito, Sink &sink)
       if (lubricated && r - radsum < g.hmax) {
         const PairLubrication lp = lubrication<LAW>(sep, radi, radj, g, vij, wi, wj, drag, spin);
         const LubeCLM::LubricationForces &l = lp.forces;
-        if (sink.squeeze) {
-          const double n[3] = {del[0] * rinv, del[1] * rinv, del[2] * rinv};
-          sink.add_squeeze(i, lp.squeeze_i, n);
-          if (newton_pair || j < nlocal) sink.add_squeeze(j, lp.squeeze_j, n);
-        }
+        if (sink.pairs) record_pair<LAW>(*sink.pairs, i, j, sep, g.coeffs, lp.resistance, drag);
         for (int k = 0; k < 3; k++) {
           fi[k] += l.fi[k];
           fj[k] += l.fj[k];
@@ -337,8 +333,8 @@ void PairLubricateCLM::eval_pairs(int iifrom, int iito, Sink &sink)
       the same inline laws as the scalar loop: contact_pair() on the contacts,
       resistance_shared_gap() and pair_forces_jo() on the lubricated pairs
       (ln(1/xi) in a loop of its own, through libmvec's SIMD log);
-   3. the springs written back, and the forces, torques and squeeze of both
-      spheres added to their atoms.
+   3. the springs written back, the forces and torques of both spheres added
+      to their atoms (and the pairs recorded for the implicit step).
    A lubricated pair whose radii are not tabulated (radii varying within a
    type) is done in step 1 by the scalar law.
 ------------------------------------------------------------------------- */
@@ -378,7 +374,7 @@ struct LubricationBatch {
   double fx[BATCH_PAIRS], fy[BATCH_PAIRS], fz[BATCH_PAIRS];
   double tix[BATCH_PAIRS], tiy[BATCH_PAIRS], tiz[BATCH_PAIRS];
   double tjx[BATCH_PAIRS], tjy[BATCH_PAIRS], tjz[BATCH_PAIRS];
-  double squeeze_force[BATCH_PAIRS];
+  double squeeze[BATCH_PAIRS], sliding[BATCH_PAIRS], tilt[BATCH_PAIRS];    // with drag
 };
 
 // 2. and 3. of eval_batched(): the batches' laws, then the springs and the spheres' shares
@@ -387,7 +383,6 @@ void PairLubricateCLM::flush_batches(ContactBatch &cb, LubricationBatch &lb, int
                                      const LoopContext &ctx, double drag, Sink &sink)
 {
   const int nlocal = ctx.nlocal, newton_pair = ctx.newton_pair;
-  const bool to_squeeze = sink.squeeze != nullptr;
   for (int k = 0; k < nc; k++) {
     LubeCLM::Separation sep;
     sep.del[0] = cb.dx[k];
@@ -444,7 +439,9 @@ void PairLubricateCLM::flush_batches(ContactBatch &cb, LubricationBatch &lb, int
     lb.tjx[k] = f.tj[0];
     lb.tjy[k] = f.tj[1];
     lb.tjz[k] = f.tj[2];
-    lb.squeeze_force[k] = drag * res.squeeze_i;
+    lb.squeeze[k] = drag * res.squeeze_i;
+    lb.sliding[k] = drag * res.sliding;
+    lb.tilt[k] = drag * res.tilt;
   }
 
   // f_j = -f_i: both laws are equal and opposite
@@ -466,10 +463,12 @@ void PairLubricateCLM::flush_batches(ContactBatch &cb, LubricationBatch &lb, int
   for (int k = 0; k < nl; k++) {
     const int i = lb.i[k], j = lb.j[k];
     const bool to_j = newton_pair || j < nlocal;
-    if (to_squeeze) {
-      const double n[3] = {lb.dx[k] * lb.rinv[k], lb.dy[k] * lb.rinv[k], lb.dz[k] * lb.rinv[k]};
-      sink.add_squeeze(i, lb.squeeze_force[k], n);
-      if (to_j) sink.add_squeeze(j, lb.squeeze_force[k], n);
+    if (sink.pairs) {
+      const double rinv = lb.rinv[k];
+      sink.pairs->normal.push_back(
+          {i, j, {lb.dx[k] * rinv, lb.dy[k] * rinv, lb.dz[k] * rinv}, lb.squeeze[k]});
+      sink.pairs->tangential.push_back({1.0 / rinv, lb.sliding[k], lb.tilt[k], lb.ai[k],
+                                        lb.aj[k], lb.tilt_t[k], lb.kappa[k]});
     }
     const double fi[3] = {lb.fx[k], lb.fy[k], lb.fz[k]};
     const double ti[3] = {lb.tix[k], lb.tiy[k], lb.tiz[k]};
@@ -492,7 +491,6 @@ template <class Sink> void PairLubricateCLM::eval_batched(int iifrom, int iito, 
   const bool lubricated = eta > 0.0;
   const LoopContext ctx = loop_context(false, false);    // no tallies on this loop
   const double drag = drag_factor(), spin = spin_factor();
-  const bool to_squeeze = sink.squeeze != nullptr;
   const PairGeometry *geometry = geometry_table.data();
   const LubeCLM::ContactCoeffs *contacts = contact_table.data();
   const int ntypes1 = atom_ntypes + 1;
@@ -617,11 +615,9 @@ template <class Sink> void PairLubricateCLM::eval_batched(int iifrom, int iito, 
         const PairLubrication lp =
             lubrication<ResistanceSet::JeffreyOnishi>(sep, radi, radj, g, vij, wi, wj, drag, spin);
         const bool to_j = newton_pair || j < nlocal;
-        if (to_squeeze) {
-          const double n[3] = {del[0] * sep.rinv, del[1] * sep.rinv, del[2] * sep.rinv};
-          sink.add_squeeze(i, lp.squeeze_i, n);
-          if (to_j) sink.add_squeeze(j, lp.squeeze_j, n);
-        }
+        if (sink.pairs)
+          record_pair<ResistanceSet::JeffreyOnishi>(*sink.pairs, i, j, sep, g.coeffs,
+                                                    lp.resistance, drag);
         sink.add(i, lp.forces.fi, lp.forces.ti);
         if (to_j) sink.add(j, lp.forces.fj, lp.forces.tj);
       }

@@ -11,7 +11,6 @@
 #include "atom.h"
 #include "comm.h"
 #include "fix_omp.h"
-#include "memory.h"
 #include "suffix.h"
 #include "thr_data.h"
 #include "timer.h"
@@ -25,7 +24,7 @@ static constexpr int NPART_VALUES = PairLubricateCLM::NVIRIAL * PairLubricateCLM
 
 /* ----------------------------------------------------------------------
    forces and torques into the thread's arrays (ThrOMP reduces them), the
-   self squeeze into the thread's own array (reduced below); the global
+   lubricated pairs into the thread's own list; the global
    virial parts into the thread's row, the per-atom parts (shared between
    threads, on tally steps only) with atomic adds
 ------------------------------------------------------------------------- */
@@ -72,36 +71,21 @@ struct PairLubricateCLMOMP::ThreadSink : ForceTorqueSink {
 /* ---------------------------------------------------------------------- */
 
 PairLubricateCLMOMP::PairLubricateCLMOMP(LAMMPS *lmp) :
-    PairLubricateCLM(lmp), ThrOMP(lmp, THR_PAIR), nmax_thread_squeeze(0)
+    PairLubricateCLM(lmp), ThrOMP(lmp, THR_PAIR)
 {
   suffix_flag |= Suffix::OMP;
   respa_enable = 0;
 }
 
-PairLubricateCLMOMP::~PairLubricateCLMOMP()
-{
-  for (double **&a : thread_squeeze) memory->destroy(a);
-}
-
-void PairLubricateCLMOMP::reserve_thread_squeeze(int nthreads)
-{
-  if (atom->nmax > nmax_thread_squeeze || static_cast<int>(thread_squeeze.size()) != nthreads) {
-    for (double **&a : thread_squeeze) memory->destroy(a);
-    nmax_thread_squeeze = atom->nmax;
-    thread_squeeze.assign(nthreads, nullptr);
-    for (double **&a : thread_squeeze)
-      memory->create(a, nmax_thread_squeeze, 6, "pair:thread_squeeze");
-  }
-}
+PairLubricateCLMOMP::~PairLubricateCLMOMP() = default;
 
 void PairLubricateCLMOMP::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   clear_virial_parts();
-  clear_self_squeeze();
+  clear_recorded_pairs(comm->nthreads);
   reserve_packed();
-  const bool squeeze_sums = squeeze_wanted;
-  if (squeeze_sums) reserve_thread_squeeze(comm->nthreads);
+  check_radii();
 
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = comm->nthreads;
@@ -130,29 +114,13 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
 
     ThreadSink sink;
     sink.set_arrays(thr->get_f(), thr->get_torque());
-    double **mine = squeeze_sums ? thread_squeeze[tid] : nullptr;
-    if (mine)
-      for (int i = 0; i < nall; i++)
-        for (int k = 0; k < 6; k++) mine[i][k] = 0.0;
-    sink.squeeze = mine;
+    sink.pairs = pairs_wanted ? &recorded_pairs[tid] : nullptr;
     sink.pair = this;
     sink.thr = thr;
     sink.parts = all_parts + tid * NPART_VALUES;
     eval(ifrom, ito, sink);
     all_deep[tid] = sink.deep_overlap ? 1 : 0;
 
-    if (squeeze_sums) {
-      // every thread's sums in: each thread adds up its own range of atoms
-#if defined(_OPENMP)
-#pragma omp barrier
-#endif
-      const int from = std::min(nall, tid * chunk), to = std::min(nall, (tid + 1) * chunk);
-      for (int t = 0; t < nthreads; t++) {
-        double **theirs = thread_squeeze[t];
-        for (int i = from; i < to; i++)
-          for (int k = 0; k < 6; k++) squeeze_self[i][k] += theirs[i][k];
-      }
-    }
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);
   }
@@ -163,12 +131,10 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
         virial_part[p][k] += parts[t * NPART_VALUES + NVIRIAL * p + k];
     if (deep[t]) overlap_seen = true;
   }
-  sum_self_squeeze();
   warn_overlaps();
 }
 
 double PairLubricateCLMOMP::memory_usage()
 {
-  return PairLubricateCLM::memory_usage() + memory_usage_thr() +
-      static_cast<double>(thread_squeeze.size()) * nmax_thread_squeeze * 6 * sizeof(double);
+  return PairLubricateCLM::memory_usage() + memory_usage_thr();
 }

@@ -23,15 +23,9 @@ class PairLubricateCLMOMP : public PairLubricateCLM, public ThrOMP {
   void compute(int, int) override;
   double memory_usage() override;
 
-  // the thread's share of the forces, torques and tallies
+  // the thread's share of the forces, torques and tallies (and of the recorded pairs: a
+  // list of its own, no atomics)
   struct ThreadSink;
-
- private:
-  // each thread's own sums of the self squeeze (fix nve/sphere/clm), added
-  // into squeeze_self after the pair loop: no atomics in the loop
-  std::vector<double **> thread_squeeze;
-  int nmax_thread_squeeze;
-  void reserve_thread_squeeze(int nthreads);
 };
 
 }    // namespace LAMMPS_NS
