@@ -11,12 +11,20 @@ run with
 with the same dt, skin and neighbour settings, on 1 and 2 MPI ranks (and the /omp variant
 with 2 threads when it exists), each repeated; prints a table of the median and spread of
 Matom-step/s, the Pair share, the memory per rank, the ratio (a)/(b), and the time per unit
-strain at the main example's parameters (gdot = 0.05, dt = 1e-4); then the kernel's targets
+strain at the main example's rate (gdot = 0.05) and each row's dt; then the kernel's targets
 (README "Speed") with their status.
 
     bench/run_bench.py [--sizes 1000 5000 20000 100000] [--phis 0.55 0.58] [--repeats 3]
                        [--steps 2000] [--skin 0.1] [--lmp build/lmp] [--plugin build/lubricateclmplugin.so]
                        [--styles stock clm clm/omp [clm/seed] [clm/implicit]] [--csv bench/results.csv]
+                       [--dt 1e-4] [--implicit-dt 2e-4] [--append] [--tag NAME]
+
+The explicit styles run at --dt, clm/implicit and clm/implicit-full (fix nve/sphere/clm,
+implicit normal and full) at --implicit-dt; the
+time per unit strain is that of the row's dt. The integrator comparison of the README
+("Timestep") is --sizes 5000 --phis 0.55 --styles clm clm/implicit --dt 5e-5 --append
+(explicit at its squeeze limit, 5.5e-5), and the same with --plugin of another build and
+--tag to label its rows.
 
 Packings are made once by examples/shear/in.packing and cached in bench/work/.
 """
@@ -30,7 +38,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(HERE)
-GDOT, DT = 0.05, 1.0e-4
+GDOT = 0.05
 KN, KT, MU, ETA = 1.0e4, 2857.0, 1.0, 1.0
 HMIN, HMAX = 0.001, 0.05
 SKIN = 0.1
@@ -58,6 +66,13 @@ def run_lammps(args, script, ranks, threads=1, extra=()):
     return out.stdout
 
 
+def packing_input(n, phi, data):
+    """The LAMMPS input that writes the packing of N spheres at phi to the file data."""
+    return (f"plugin load ${{plugin}}\nvariable N equal {n}\nvariable phi equal {phi}\n"
+            f"variable seed equal 4242\ninclude {TOP}/examples/shear/in.packing\n"
+            f"write_data {data}\n")
+
+
 def packing(args, n, phi):
     work = os.path.join(HERE, "work")
     os.makedirs(work, exist_ok=True)
@@ -65,16 +80,14 @@ def packing(args, n, phi):
     if not os.path.exists(data):
         script = os.path.join(work, "in.make_packing")
         with open(script, "w") as fh:
-            fh.write(f"plugin load ${{plugin}}\nvariable N equal {n}\nvariable phi equal {phi}\n"
-                     f"variable seed equal 4242\ninclude {TOP}/examples/shear/in.packing\n"
-                     f"write_data {data}\n")
+            fh.write(packing_input(n, phi, data))
         run_lammps(args, script, 2)
     return data
 
 
 def pair_lines(style):
     """(commands before the box, pair commands) of a style"""
-    if style in ("clm", "clm/omp", "clm/seed", "clm/implicit"):
+    if style in ("clm", "clm/omp", "clm/seed", "clm/implicit", "clm/implicit-full"):
         name = "lubricate/clm/omp" if style == "clm/omp" else "lubricate/clm"
         # clm/seed: the paper's typeset law (the default before the pair resistance with
         # rotation), to measure what the rotational terms cost
@@ -97,19 +110,31 @@ def pair_lines(style):
     return ("newton off\n", "".join(lines))
 
 
-def bench_script(args, data, style, steps):
+INTEGRATORS = {"clm/implicit": "nve/sphere/clm", "clm/implicit-full": "nve/sphere/clm implicit full"}
+
+
+def step_of(args, style):
+    return args.implicit_dt if style in INTEGRATORS else args.dt
+
+
+def bench_input(args, data, style, steps):
+    """The LAMMPS input of one timed run (no time series: the timing is what it measures)."""
     newton, pair = pair_lines(style)
-    work = os.path.join(HERE, "work")
-    script = os.path.join(work, f"in.bench_{style.replace('/', '_')}")
+    return ("plugin load ${plugin}\n" + newton +
+            "units lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+            f"read_data {data}\n" + pair +
+            f"neighbor {args.skin} bin\nneigh_modify delay 0 every 1 check yes\n"
+            f"velocity all ramp vx 0.0 $({GDOT}*ly) y 0.0 $(ly) sum no\n"
+            f"fix integrate all {INTEGRATORS.get(style, 'nve/sphere')}\n"
+            f"fix shear all deform 1 xy erate {GDOT} remap v\n"
+            f"timestep {step_of(args, style)}\nthermo 1000\nrun {args.warmup} post no\n"
+            f"run {steps}\n")
+
+
+def bench_script(args, data, style, steps):
+    script = os.path.join(HERE, "work", f"in.bench_{style.replace('/', '_')}")
     with open(script, "w") as fh:
-        fh.write("plugin load ${plugin}\n" + newton +
-                 "units lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
-                 f"read_data {data}\n" + pair +
-                 f"neighbor {args.skin} bin\nneigh_modify delay 0 every 1 check yes\n"
-                 f"velocity all ramp vx 0.0 $({GDOT}*ly) y 0.0 $(ly) sum no\n"
-                 f"fix integrate all {'nve/sphere/clm' if style == 'clm/implicit' else 'nve/sphere'}\n"
-                 f"fix shear all deform 1 xy erate {GDOT} remap v\n"
-                 f"timestep {DT}\nthermo 1000\nrun {args.warmup} post no\nrun {steps}\n")
+        fh.write(bench_input(args, data, style, steps))
     return script
 
 
@@ -121,7 +146,7 @@ def parse(stdout):
     return float(perf), float(pair), float(mem)
 
 
-def main():
+def parser():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--sizes", type=int, nargs="+", default=[1000, 5000, 20000, 100000])
     p.add_argument("--phis", type=float, nargs="+", default=[0.55, 0.58])
@@ -134,17 +159,27 @@ def main():
     p.add_argument("--skin", type=float, default=SKIN, help="neighbour skin (both styles)")
     p.add_argument("--styles", nargs="+", default=["stock", "clm", "clm/omp"],
                    help="stock, clm, clm/omp, clm/seed (the typeset law), clm/implicit "
-                        "(fix nve/sphere/clm instead of nve/sphere)")
+                        "(fix nve/sphere/clm instead of nve/sphere), clm/implicit-full "
+                        "(fix nve/sphere/clm implicit full)")
     p.add_argument("--lmp", default=os.path.join(TOP, "build", "lmp"))
     p.add_argument("--plugin", default=os.path.join(TOP, "build", "lubricateclmplugin.so"))
     p.add_argument("--csv", default=os.path.join(HERE, "results.csv"))
-    args = p.parse_args()
+    p.add_argument("--dt", type=float, default=1.0e-4, help="timestep of the explicit styles")
+    p.add_argument("--implicit-dt", type=float, default=2.0e-4,
+                   help="timestep of clm/implicit (fix nve/sphere/clm)")
+    p.add_argument("--append", action="store_true", help="add the rows to the CSV")
+    p.add_argument("--tag", default="", help="appended to the style names in the table and CSV")
+    return p
+
+
+def main():
+    args = parser().parse_args()
     args.lmp, args.plugin = os.path.abspath(args.lmp), os.path.abspath(args.plugin)
 
     rows = []
     speeds = {}    # (N, phi, style, ranks) -> median Matom-step/s, for the targets
     header = ("N", "phi", "style", "ranks", "threads", "Matom-step/s", "spread", "Pair %",
-              "MB/rank", "ratio clm/stock", "hours/strain")
+              "MB/rank", "ratio clm/stock", "hours/strain", "dt")
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
     for n in args.sizes:
@@ -168,9 +203,11 @@ def main():
                     speeds[(n, phi, style, ranks)] = speed
                     base = results.get(("stock", ranks))
                     ratio = speed / base if base and style != "stock" else float("nan")
-                    hours = n / (speed * 1e6) / (GDOT * DT) / 3600.0
-                    row = (n, phi, style, ranks, threads, f"{speed:.3f}", f"{spread:.3f}",
-                           f"{pair:.1f}", f"{mem:.1f}", f"{ratio:.2f}", f"{hours:.3f}")
+                    dt = step_of(args, style)
+                    hours = n / (speed * 1e6) / (GDOT * dt) / 3600.0
+                    row = (n, phi, style + args.tag, ranks, threads, f"{speed:.3f}",
+                           f"{spread:.3f}", f"{pair:.1f}", f"{mem:.1f}", f"{ratio:.2f}",
+                           f"{hours:.4f}", f"{dt:g}")
                     rows.append(row)
                     print("| " + " | ".join(str(v) for v in row) + " |", flush=True)
             # the ratio needs stock first when it was listed after clm: fill it in
@@ -179,10 +216,14 @@ def main():
                     base = results.get(("stock", row[3]))
                     if base:
                         rows[i] = row[:9] + (f"{float(row[5]) / base:.2f}",) + row[10:]
+    old = []
+    if args.append and os.path.exists(args.csv):
+        with open(args.csv) as fh:
+            old = list(csv.reader(fh))[1:]
     with open(args.csv, "w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(header)
-        w.writerows(rows)
+        w.writerows(old + rows)
     print(f"\nwrote {args.csv}")
     print_targets(speeds)
 

@@ -82,7 +82,7 @@ set(LUBECLM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python 3 with numpy, scipy a
 # examples/<dir>/log.<date>.<name>.g++.<ranks> (tests/examples/compare_thermo.py: thermo
 # within one unit of the 5th printed digit). `make reference_logs` rewrites the logs.
 # (create_atoms random places atoms differently on 1 and 2 ranks: one reference each.)
-set(LUBECLM_REFERENCE_DATE 16Dec26)
+set(LUBECLM_REFERENCE_DATE 21Dec26)
 set(LUBECLM_EXAMPLES ${PROJECT_SOURCE_DIR}/examples)
 set(LUBECLM_REFERENCE_WRITERS)
 # lubeclm_example_test(name dir input copies lmp-args...): copies = ;-list of files
@@ -113,7 +113,7 @@ endfunction()
 set(shear_dir ${LUBECLM_EXAMPLES}/shear)
 lubeclm_example_test(shear_phi0.55 shear in.shear_phi0.55
   "${shear_dir}/in.shear_phi0.55;${shear_dir}/in.packing;${shear_dir}/in.measure"
-  -var N 300 -var strain 0.01 -var nout 200)
+  -var N 300 -var strain 0.01 -var nout 100)
 set(example_vars -var exdir ${LUBECLM_EXAMPLES}
     -var params ${PROJECT_SOURCE_DIR}/potentials/ness_sun_2016.clm -var N 300)
 lubeclm_example_test(flowcurve.viscous flowcurve ${LUBECLM_EXAMPLES}/flowcurve/in.flowcurve NONE
@@ -204,8 +204,12 @@ add_test(NAME packaging_install_deps
 add_test(NAME packaging_script_tools
          COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_script_tools.py
                  ${PROJECT_SOURCE_DIR})
+# every shipped input averages its stresses on an odd stride (and the check catches an even one)
+add_test(NAME packaging_sampling
+         COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_sampling.py --self-test
+                 ${PROJECT_SOURCE_DIR})
 set_tests_properties(packaging_error_tables packaging_spdx packaging_python_scripts
-                     packaging_install_deps packaging_script_tools
+                     packaging_install_deps packaging_script_tools packaging_sampling
                      PROPERTIES LABELS install TIMEOUT 300)
 
 # the long run above jamming (tests/long/long_run.py) at CI size: N 300, phi = 0.58, kn 1e5,

@@ -31,6 +31,8 @@ except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy
     sys.exit(f"{os.path.basename(sys.argv[0])}: needs the Python module '{missing.name}' "
              "(Debian: apt-get install python3-numpy python3-scipy python3-matplotlib, "
              "or scripts/install-deps.sh)")
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow"))
+import run_rules  # noqa: E402
 
 
 def read_dump_local(path):
@@ -104,6 +106,8 @@ def main(argv=None):
         if not args.series:
             p.error("give --pressure or --series")
         args.pressure = mean_column(args.series, "P")
+        print(f"P from {args.series}: "
+              f"{run_rules.describe_sampling(run_rules.series_sampling(args.series))}")
     if args.pressure <= 0:
         p.error(f"pressure must be > 0, got {args.pressure}")
 

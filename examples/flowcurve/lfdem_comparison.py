@@ -13,8 +13,9 @@ range h_max:
   range      h_max 0.5 at (St 0.05, k_hat 2e6) and (St 0.01, k_hat 2e6)
   integrator fix nve/sphere/clm at dt 1e-4 against nve/sphere at dt 3e-5 (St 0.05, k_hat 2e6)
 
-Each run is in.flowcurve in runs_lfdem/NAME (a finished run is not rerun); the table
-(markdown) goes to standard output, the numbers to lfdem_comparison.csv.
+Each run is in.flowcurve in runs_lfdem/NAME (a finished run is not rerun; a run that would
+integrate explicitly past the squeeze limit is refused); the table (markdown) goes to standard
+output, the numbers to lfdem_comparison.csv, with the sampling stride of each run's series.
 
     lfdem_comparison.py [--lmp ../../build/lmp] [--only NAME,...] [--nice 5]
 """
@@ -29,6 +30,7 @@ REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(REPO, "examples", "workflow"))
 import run_point  # noqa: E402
+import run_rules  # noqa: E402
 import study  # noqa: E402
 import summarize  # noqa: E402
 
@@ -36,9 +38,9 @@ PHI, N, SEED, STRAIN, WINDOW = 0.55, 1000, 1, 1.0, 0.5
 
 
 def runs():
-    """(name, St, kn, h_max, dt, integrate): fix nve/sphere/clm (the squeeze resistance
-    implicit) at dt 1e-4, within the contact limit 0.2 sqrt(m/kn) (5e-5 for kn 1e6); one
-    explicit run (nve/sphere) at dt 3e-5, below its stable step, as the check."""
+    """(name, St, kn, h_max, dt, integrate): fix nve/sphere/clm (the lubrication implicit)
+    at dt 1e-4 (5e-5 for kn 1e6), within the contact limit 0.2 sqrt(m/kn) (1.0e-4 for kn 1e6);
+    one explicit run (nve/sphere) at dt 3e-5, below its squeeze limit 5.5e-5, as the check."""
     imp = "nve/sphere/clm"
     out = []
     for kn, dt in ((1e4, 1e-4), (1e5, 1e-4), (1e6, 5e-5)):
@@ -51,16 +53,23 @@ def runs():
     return out
 
 
+def point_of(name, st, kn, hmax, dt, integrate):
+    """The in.flowcurve run of one comparison (study.lmp_args), refused past the explicit
+    squeeze limit."""
+    run_rules.refuse_unstable_explicit(name, integrate, dt, study.ETA_F)
+    nout = max(10, 10 * round(0.01 / (st * dt) / 10))
+    return dict(kind="flow", input="flowcurve/in.flowcurve",
+                var=dict(gdot=repr(st), fcl="1e10", kn=repr(kn), phi=repr(PHI), N=N, seed=SEED,
+                         strain=repr(STRAIN), dt=repr(dt), nout=nout, hmax=repr(hmax), vcorr=0,
+                         integrate=integrate))
+
+
 def run_one(lmp, name, st, kn, hmax, dt, integrate, nice):
     rundir = os.path.join(HERE, "runs_lfdem", name)
+    point = point_of(name, st, kn, hmax, dt, integrate)
     if run_point.finished_log(os.path.join(rundir, "log.lammps")):
         return rundir
     os.makedirs(rundir, exist_ok=True)
-    nout = max(10, 10 * round(0.01 / (st * dt) / 10))
-    point = dict(kind="flow", input="flowcurve/in.flowcurve",
-                 var=dict(gdot=repr(st), fcl="1e10", kn=repr(kn), phi=repr(PHI), N=N, seed=SEED,
-                          strain=repr(STRAIN), dt=repr(dt), nout=nout, hmax=repr(hmax), vcorr=0,
-                          integrate=integrate))
     plugin = os.path.join(os.path.dirname(lmp), "lubricateclmplugin.so")
     print(f"running {name} ...", file=sys.stderr, flush=True)
     subprocess.run(["nice", "-n", str(nice), lmp] + study.lmp_args(point, plugin), cwd=rundir,
@@ -86,18 +95,22 @@ def main():
                          eta_r=s["eta_r"][0], eta_r_se=s["eta_r"][1],
                          eta_fluid=s["eta_fluid"][0], eta_fluid_se=s["eta_fluid"][1],
                          eta_contact=s["eta_contact"][0],
-                         Z=s["Z_fl"][0], max_overlap=s["max_overlap"][0]))
+                         Z=s["Z_fl"][0], mean_overlap=s["mean_overlap"][0],
+                         max_overlap=s["max_overlap"][0],
+                         overlap_flag=run_rules.overlap_flag(s["max_overlap"][0]),
+                         sample_stride=run_rules.sample_stride(os.path.join(rundir, "shear_point.dat"))))
     with open(os.path.join(HERE, "lfdem_comparison.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         for r in rows:
             w.writerow({k: ("%.6g" % v if isinstance(v, float) else v) for k, v in r.items()})
-    print("| St | k_hat = kn/(eta_f gdot d) | h_max | integration, dt | eta_r | fluid | contact | Z | largest overlap / d_ij |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| St | k_hat = kn/(eta_f gdot d) | h_max | integration, dt | eta_r | fluid | contact | Z "
+          "| largest overlap / d_ij | sampling stride |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for r in rows:
-        print("| %g | %.0e | %g | %s, %g | %.1f ± %.1f | %.1f ± %.1f | %.1f | %.2f | %.4f |" % (
+        print("| %g | %.0e | %g | %s, %g | %.1f ± %.1f | %.1f ± %.1f | %.1f | %.2f | %.4f | %g |" % (
             r["St"], r["k_hat"], r["hmax"], r["integrate"], r["dt"], r["eta_r"], r["eta_r_se"], r["eta_fluid"],
-            r["eta_fluid_se"], r["eta_contact"], r["Z"], r["max_overlap"]))
+            r["eta_fluid_se"], r["eta_contact"], r["Z"], r["max_overlap"], r["sample_stride"]))
 
 
 if __name__ == "__main__":

@@ -17,6 +17,9 @@ Writes here:
                             h_max 0.05 and 0.5
                             (needs the run folders)
   ../constraint2d/stress_vs_time.png   the 2D-constraint run (needs its run folder)
+
+A cross marks every point whose largest overlap is above 2 % of d_ij (CSV column
+max_overlap): the hard-particle limit is not held there (README.md, "Hard particles").
 """
 
 import argparse
@@ -38,7 +41,9 @@ except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(REPO, "examples", "model"))
+sys.path.insert(0, os.path.join(REPO, "examples", "workflow"))
 import plot_model  # noqa: E402
+import run_rules  # noqa: E402
 import study  # noqa: E402
 from model_params import PLACEHOLDERS as MODEL_PARAMS, figure_params  # noqa: E402
 
@@ -52,6 +57,21 @@ def select(rows, **kw):
     out = [r for r in rows if all(abs(r[k] - v) < 1e-9 if isinstance(v, float) else r[k] == v
                                   for k, v in kw.items())]
     return sorted(out, key=lambda r: (r["phi"], r["gdot_over_gdot0"]))
+
+
+def error_bars(errors):
+    """errorbar's yerr: None where no error is finite (matplotlib fails on all-NaN ones)."""
+    return errors if np.isfinite(errors).any() else None
+
+
+def mark_flagged(ax, rows, x_of, y_of):
+    """Cross the points whose largest overlap is above 2 % d_ij, with one legend entry."""
+    pts = [r for r in rows if run_rules.overlap_flag(r["max_overlap"])]
+    if not pts:
+        return
+    labelled = run_rules.FLAG_LABEL in ax.get_legend_handles_labels()[1]
+    ax.plot([x_of(r) for r in pts], [y_of(r) for r in pts], "x", color="k", ms=8, mew=1.3,
+            zorder=5, label=None if labelled else run_rules.FLAG_LABEL)
 
 
 def colours_of(phis):
@@ -84,8 +104,9 @@ def flow_curves(rows, tool, out, params=MODEL_PARAMS):
         for phi in phis:
             sel = [r for r in pts if r["phi"] == phi]
             ax.errorbar([x_of(r) for r in sel], [r["eta_r"] for r in sel],
-                        yerr=[r["eta_r_se"] for r in sel], fmt="o-", color=col[phi], mec="k",
+                        yerr=error_bars([r["eta_r_se"] for r in sel]), fmt="o-", color=col[phi], mec="k",
                         ms=5, capsize=2, label=r"$\phi = %g$" % phi)
+        mark_flagged(ax, pts, x_of, lambda r: r["eta_r"])
         xs = [x_of(r) for r in pts] or [1.0]
         ys = [r["eta_r"] for r in pts] or [1.0]
         ax.set_xlim(min(xs) / 10, max(xs) * 10)
@@ -116,9 +137,10 @@ def versus_phi(ax, rows, key, colour, label, absval=False, marker_override=None)
         sel = select(rows, regime="a", hmax=0.05, gdot_over_gdot0=rate)
         y = np.array([r[key] for r in sel])
         ax.errorbar([r["phi"] for r in sel], np.abs(y) if absval else y,
-                    yerr=[r[key + "_se"] for r in sel], fmt=(marker_override or marker) + "-",
+                    yerr=error_bars([r[key + "_se"] for r in sel]), fmt=(marker_override or marker) + "-",
                     color=colour, mfc=colour if rate == 1.0 else "white", capsize=2,
                     label=f"{label}, {name}")
+        mark_flagged(ax, sel, lambda r: r["phi"], lambda r: abs(r[key]) if absval else r[key])
 
 
 def divergence(rows, rate):
@@ -182,14 +204,15 @@ def micro_panel(ax, rows, key, x_key, groups):
                 keep = np.array([r["Z" + sub] for r in sel]) > 0.05 if key == "A12" else \
                     np.ones(len(sel), bool)
                 ax.errorbar(np.array(x)[keep], np.abs(y)[keep],
-                            yerr=np.array([r[key + sub + "_se"] for r in sel])[keep],
+                            yerr=error_bars(np.array([r[key + sub + "_se"] for r in sel])[keep]),
                             fmt=marker + style, color=colour, capsize=2, ms=4,
                             label=f"{g.__doc__}, {name}")
+                mark_flagged(ax, [r for r, k in zip(sel, keep) if k], lambda r: r[x_key],
+                             lambda r: abs(r[key + sub]))
         else:
-            err = [r[key + "_se"] for r in sel]
-            ax.errorbar(x, [r[key] for r in sel],    # (no error bars where none is finite)
-                        yerr=err if np.isfinite(err).any() else None,
+            ax.errorbar(x, [r[key] for r in sel], yerr=error_bars([r[key + "_se"] for r in sel]),
                         fmt="o" + style, color=colour, capsize=2, ms=4, label=g.__doc__)
+            mark_flagged(ax, sel, lambda r: r[x_key], lambda r: r[key])
 
 
 def labelled(text, fn):
@@ -250,6 +273,7 @@ def strain_dependence(runs, out):
                 continue
             found = True
             d = series(path)
+            print(f"{path}: {run_rules.describe_sampling(run_rules.series_sampling(path))}")
             # the contact part: the total's fluid part swings through zero sample to sample
             ax.plot(d[:, 1], d[:, 4], style, color=colour, lw=1,
                     label=r"$\dot\gamma/\dot\gamma_0 = %g$, $h_{max} = %g\,d_{ij}$" % (rate, hmax))
@@ -271,7 +295,9 @@ def constraint2d(runs, out):
         return False
     fig, axes = plt.subplots(1, len(found), figsize=(6.5 * len(found), 4.5), squeeze=False)
     for ax, (name, title) in zip(axes[0], found):
-        d = series(os.path.join(runs, name, f"shear_{name}.dat"))
+        path = os.path.join(runs, name, f"shear_{name}.dat")
+        d = series(path)
+        print(f"{path}: {run_rules.describe_sampling(run_rules.series_sampling(path))}")
         for col, colour, label in [(2, "k", "total"), (4, "C3", "contact"), (3, "C0", "fluid")]:
             ax.plot(d[:, 1], d[:, col], color=colour, lw=1, label=label)
         ax.axvspan(1.0, 2.0, color="0.85", label="z velocity and force zeroed")

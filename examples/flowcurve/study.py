@@ -11,17 +11,28 @@ sensitivity points and the 2D-constraint runs. Each is `lmp -in in.flowcurve` (o
 (regime, phi, rate, hmax), the seeds of a point combined:
 
     regime set phi gdot_over_gdot0 St hmax N seeds strain discard
-    eta_r eta_fluid eta_contact eta_cn eta_ct P Z_fl Z_fr f A12_fl A12_fr D_x xi
-    (each with a _se column), max_overlap, core_hours_per_strain
+    eta_r eta_fluid eta_contact eta_cn eta_ct P Z_fl Z_fr f A12_fl A12_fr spin eta_asym
+    mean_overlap D_x xi (each with a _se column), max_overlap, overlap_flag, kn, dt,
+    sample_stride, core_hours_per_strain
 
 Standard errors: over seeds (spread / sqrt(n)) when there are 3 or more, else the
-block-averaging errors combined.
+block-averaging errors combined. max_overlap is the largest over the seeds (in d_ij) and
+overlap_flag 1 where it is above 2 %; kn and dt are those of the runs, sample_stride the
+stride of their time series (summarize.py).
+
+Hard particles (config hard_particle, default true): kn of each flow point from the shear
+stress it is expected to reach (expected_stress(): the committed studies made with the sets'
+kn, STRESS_TABLES), kn = max(the set's kn, c sigma_xy d / 0.01) with kt = 2/7 kn, and
+dt = min(the regime's dt, 0.2 sqrt(m/kn)) (../workflow/run_rules.py). hard_particle: false
+runs every point at its set's kn and the regime's dt (results_fit.csv, results_reduced.csv).
+A point integrated explicitly (config integrate: nve/sphere) past the squeeze limit is refused.
 
     study.py --config config/reduced.yaml [--speed 3]    # list the points and their cost
 """
 
 import argparse
 import csv
+import functools
 import math
 import os
 import sys
@@ -29,6 +40,8 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(REPO, "examples", "workflow"))
+import run_rules  # noqa: E402
 import summarize  # noqa: E402
 
 PARAMS = os.path.join(REPO, "potentials", "ness_sun_2016.clm")
@@ -45,6 +58,11 @@ REGIMES = {
     "b": dict(set="onset_st1", dt=1e-4),      # St 0.1-10
     "c": dict(set="onset_st300", dt=3e-7),    # St 30-1000
 }
+IMPLICIT = "nve/sphere/clm"    # in.flowcurve's integrator
+
+# the stresses the hard-particle rule expects: the committed studies made with the sets' kn
+# (hard_particle: false), the fit study first where both have a point
+STRESS_TABLES = (os.path.join(HERE, "results_fit.csv"), os.path.join(HERE, "results_reduced.csv"))
 
 COLUMNS = summarize.SERIES[:-1] + ["D_x", "xi"]
 
@@ -59,6 +77,8 @@ def study_of(config):
                 phis={k: fl(config["phis"].get(k, [])) for k in REGIMES},
                 limit_phis=fl(config.get("limit_phis", [])), hmax=fl(config.get("hmax", [])),
                 force_pdf=bool(config.get("force_pdf", False)),
+                hard_particle=bool(config.get("hard_particle", True)),
+                integrate=str(config.get("integrate", IMPLICIT)),
                 only=list(config.get("only", ["a", "b", "c", "hmax", "constraint2d"])),
                 constraint2d=dict(t1=float(c2d.get("t1", 1.0)), t2=float(c2d.get("t2", 2.0)),
                                   strain=float(c2d.get("strain", 3.0)),
@@ -80,28 +100,71 @@ def fmt(x):
     return ("%.6g" % x)
 
 
+def interpolate(x, points):
+    """Piecewise-linear y(x) through points [(x, y)], held constant beyond their ends."""
+    points = sorted(points)
+    if x <= points[0][0]:
+        return points[0][1]
+    for (x0, y0), (x1, y1) in zip(points, points[1:]):
+        if x <= x1:
+            return y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+    return points[-1][1]
+
+
+@functools.lru_cache(maxsize=None)
+def measured_stresses(paths=STRESS_TABLES):
+    """{(regime, hmax): {phi: {gdot/gdot_0: sigma_xy}}} of study CSVs, the first file's value
+    where two have the same point (sigma_xy = eta_f gdot eta_r, gdot = St at rho = d = 1)."""
+    table = {}
+    for path in paths:
+        for r in read_csv(path):
+            rates = table.setdefault((r["regime"], r["hmax"]), {}).setdefault(r["phi"], {})
+            rates.setdefault(r["gdot_over_gdot0"], ETA_F * r["St"] * r["eta_r"])
+    return table
+
+
+def expected_stress(regime, phi, rate, hmax=0.05, paths=STRESS_TABLES):
+    """The shear stress sigma_xy a flow point is expected to reach: ln sigma_xy of the measured
+    points of its regime (and h_max, else 0.05) interpolated linearly in ln(gdot/gdot_0) along
+    each measured phi, then linearly in phi; beyond the measured phi or rates, the nearest."""
+    table = measured_stresses(paths)
+    by_phi = table.get((regime, hmax)) or table[(regime, 0.05)]
+    at_rate = [(q, interpolate(math.log(rate), [(math.log(g), math.log(s)) for g, s in rates.items()]))
+               for q, rates in by_phi.items()]
+    return math.exp(interpolate(phi, at_rate))
+
+
 def flow_point(regime, phi, rate, seed, study, sets, hmax=0.05):
     r = REGIMES[regime]
-    fcl_set = sets[r["set"]][3]
+    kn_set, fcl_set = sets[r["set"]][0], sets[r["set"]][3]
     gdot0 = fcl_set / (1.5 * math.pi * ETA_F)
     if regime == "a":
         gdot, fcl = GDOT_A, 1.5 * math.pi * ETA_F * GDOT_A / rate
     else:
         gdot, fcl = rate * gdot0, -1.0
-    steps = round(study["strain"] / (gdot * r["dt"]))
-    nout = max(10, 10 * round(0.01 / (gdot * r["dt"]) / 10))    # a line every strain ~0.01
     name = f"{regime}_phi{fmt(phi)}_rate{fmt(rate)}" + (f"_hmax{fmt(hmax)}" if hmax != 0.05 else "") \
         + f"_seed{seed}"
+    kn, dt = kn_set, r["dt"]
+    if study["hard_particle"]:
+        kn = run_rules.hard_particle_kn(expected_stress(regime, phi, rate, hmax), kn_set)
+        dt = run_rules.hard_particle_step(r["dt"], kn)
+    run_rules.refuse_unstable_explicit(name, study["integrate"], dt, ETA_F)
+    steps = round(study["strain"] / (gdot * dt))
+    nout = max(10, 10 * round(0.01 / (gdot * dt) / 10))    # a line every strain ~0.01
     var = dict(set=r["set"], gdot=fmt(gdot), fcl=repr(fcl), phi=fmt(phi), N=study["N"],
-               seed=seed, strain=study["strain"], dt=r["dt"], nout=nout, hmax=hmax,
+               seed=seed, strain=study["strain"], dt=dt, nout=nout, hmax=hmax,
                vcorr=1 if hmax == 0.05 else 0)    # c(r)'s ghost cut-off is set for the skin 0.1
+    if kn != kn_set:
+        var["kn"] = fmt(kn)
+    if study["integrate"] != IMPLICIT:
+        var["integrate"] = study["integrate"]
     if study.get("force_pdf") and regime == "a":
         # the contact forces of the steady state, every strain 0.25 after the discarded start
-        var.update(fdump=round(0.25 / (gdot * r["dt"])),
-                   fdelay=round(study["discard"] / (gdot * r["dt"])))
+        var.update(fdump=round(0.25 / (gdot * dt)), fdelay=round(study["discard"] / (gdot * dt)))
     return dict(name=name, kind="flow", regime=regime, set=r["set"], phi=phi, rate=rate,
                 St=gdot / ETA_F, hmax=hmax, seed=seed, N=study["N"], strain=study["strain"],
-                discard=study["discard"], steps=steps, input="flowcurve/in.flowcurve", var=var)
+                discard=study["discard"], steps=steps, kn=kn, dt=dt, integrate=study["integrate"],
+                input="flowcurve/in.flowcurve", var=var)
 
 
 def points_of(study, sets=None):
@@ -119,6 +182,7 @@ def points_of(study, sets=None):
     if "constraint2d" in only:
         # with the set's friction, and the frictionless control (mu = 0)
         c2d = study["constraint2d"]
+        run_rules.refuse_unstable_explicit("constraint2d", "nve/sphere", DT_C2D, ETA_F)
         for name, mu in (("constraint2d", 1.0), ("constraint2d_mu0", 0.0)):
             var = dict(N=study["N"], mu=mu, tag=name)
             if (c2d["t1"], c2d["t2"], c2d["strain"], c2d["nout"]) != (1.0, 2.0, 3.0, 5000):
@@ -155,32 +219,36 @@ def lmp_args(p, plugin):
 
 
 def summary_of(rundir, p, wall):
-    """The per-point summary the CSV is made of: summarize.py's averages and the wall time."""
+    """The per-point summary the CSV is made of: summarize.py's averages, the sampling stride
+    of its time series and the wall time."""
     s = summarize.summarize(rundir, "point", p["discard"])
     return dict(point=p, wall_seconds=wall,
+                sample_stride=run_rules.sample_stride(os.path.join(rundir, "shear_point.dat")),
                 summary={k: [float(m), float(e)] for k, (m, e) in s.items()})
 
 
 def rows_of(summaries):
     """CSV rows: the seeds of each (regime, phi, rate, hmax) combined. summaries: the
-    dicts of summary_of() of the finished flow points."""
+    dicts of summary_of() of the finished flow points (a summary written before a column
+    existed gives NaN there)."""
     groups = {}
     for item in summaries:
         p = item["point"]
         key = (p["regime"], p["phi"], p["rate"], p["hmax"])
-        s = {k: tuple(v) for k, v in item["summary"].items()}
-        groups.setdefault(key, []).append((p, s, item["wall_seconds"]))
+        s = dict.fromkeys(summarize.SERIES + ["D_x", "xi"], (math.nan, math.nan))
+        s.update({k: tuple(v) for k, v in item["summary"].items()})
+        groups.setdefault(key, []).append((p, s, item["wall_seconds"], item.get("sample_stride", math.nan)))
     rows = []
     for key in sorted(groups):
         items = sorted(groups[key], key=lambda t: t[0]["seed"])
-        p = items[0][0]
-        columns = COLUMNS + [c for c in ("pdf_b", "pdf_c") if all(c in s for _, s, _ in items)]
+        p, stride = items[0][0], items[0][3]
+        columns = COLUMNS + [c for c in ("pdf_b", "pdf_c") if all(c in s for _, s, _, _ in items)]
         row = dict(regime=p["regime"], set=p["set"], phi=p["phi"], gdot_over_gdot0=p["rate"],
                    St=p["St"], hmax=p["hmax"], N=p["N"], seeds=len(items), strain=p["strain"],
                    discard=p["discard"])
         for c in columns:
-            means = [s[c][0] for _, s, _ in items]
-            ses = [s[c][1] for _, s, _ in items]
+            means = [s[c][0] for _, s, _, _ in items]
+            ses = [s[c][1] for _, s, _, _ in items]
             n = len(items)
             mean = sum(means) / n
             if n >= 3:
@@ -188,8 +256,11 @@ def rows_of(summaries):
             else:
                 se = sum(e * e for e in ses) ** 0.5 / n
             row[c], row[c + "_se"] = mean, se
-        row["max_overlap"] = max(s["max_overlap"][0] for _, s, _ in items)
-        row["core_hours_per_strain"] = sum(w for _, _, w in items) / len(items) / 3600 / p["strain"]
+        row["max_overlap"] = max(s["max_overlap"][0] for _, s, _, _ in items)
+        row["overlap_flag"] = run_rules.overlap_flag(row["max_overlap"])
+        row["kn"], row["dt"] = float(p.get("kn", math.nan)), float(p.get("dt", math.nan))
+        row["sample_stride"] = stride
+        row["core_hours_per_strain"] = sum(w for _, _, w, _ in items) / len(items) / 3600 / p["strain"]
         rows.append(row)
     return rows
 
@@ -227,7 +298,8 @@ def main():
     for p in pts:
         cost = p["N"] * p["steps"]
         print(f"{p['name']:40s} {p['steps']:9d} steps  {cost:.3g} atom-steps  "
-              f"{hours(cost):.3g} core-h ({hours(cost) / p.get('strain', 3.0):.3g} per strain)")
+              f"{hours(cost):.3g} core-h ({hours(cost) / p.get('strain', 3.0):.3g} per strain)"
+              + (f"  kn {p['kn']:.3g} dt {p['dt']:.3g}" if p["kind"] == "flow" else ""))
     total = sum(p["N"] * p["steps"] for p in pts)
     print(f"{len(pts)} points, {total:.3g} atom-steps, {hours(total):.4g} core-hours at "
           f"{args.speed} Matom-step/s")

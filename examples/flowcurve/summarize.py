@@ -13,12 +13,14 @@ of c(r) = k exp(-r/xi) to the windows of c(r) that start after --discard
 (../analysis/vcorr_fit.py); their errors are those of the fits. Where the run wrote the
 contact forces of its steady state (contact_forces.dump, in.flowcurve's fdump), pdf_b and
 pdf_c are the constants of the contact-force PDF of theta = |F_c|/(P d^2), P the window's
-mean pressure (../analysis/force_pdf.py; errors from its fit).
+mean pressure (../analysis/force_pdf.py; errors from its fit). mean_overlap is averaged
+like the others; max_overlap is the largest of its line means in the window.
 
     summarize.py RUNDIR [--tag point] [--discard 1.0] [--blocks 10] [--csv FILE]
 
-prints one "name = mean +- error" line per quantity (and with --csv writes them as
-one CSV row, columns name and name_se). Import summarize() for a dict.
+prints the sampling of shear_TAG.dat (the stride its first line records) and one "name =
+mean +- error" line per quantity (and with --csv writes them as one CSV row, columns name and
+name_se). Import summarize() for a dict.
 """
 
 import argparse
@@ -33,15 +35,17 @@ except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy
              "or scripts/install-deps.sh)")
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "analysis"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow"))
 import force_pdf  # noqa: E402
 import msd_fit  # noqa: E402
+import run_rules  # noqa: E402
 import vcorr_fit  # noqa: E402
 
 # shear_TAG.dat columns (after step, strain) and their short names
 # (spin = <omega_z>/gdot, eta_asym = the antisymmetric stress -(P_xy - P_yx)/(eta_f gdot);
-# max_overlap stays last)
+# mean_overlap and max_overlap in d_ij; max_overlap stays last)
 SERIES = ["eta_r", "eta_fluid", "eta_contact", "eta_cn", "eta_ct", "P", "Z_fl", "Z_fr", "f",
-          "A12_fl", "A12_fr", "spin", "eta_asym", "max_overlap"]
+          "A12_fl", "A12_fr", "spin", "eta_asym", "mean_overlap", "max_overlap"]
 
 
 def block_average(values, blocks):
@@ -124,6 +128,8 @@ def main():
     parser.add_argument("--csv", help="also write the averages to this CSV file")
     args = parser.parse_args()
     result = summarize(args.rundir, args.tag, args.discard, args.blocks)
+    series = os.path.join(args.rundir, f"shear_{args.tag}.dat")
+    print(f"{series}: {run_rules.describe_sampling(run_rules.series_sampling(series))}")
     for name, (mean, err) in result.items():
         print(f"{name:12s} = {mean:.6g} +- {err:.2g}")
     if args.csv:

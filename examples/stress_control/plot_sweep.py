@@ -4,7 +4,9 @@
 stress and imposed rate (runs of several packings combined: mean and standard error of
 their spread), with the constitutive model's S-curve (lubeclm-model flow --control
 pressure: the whole curve, stable and unstable) and, with --flowcurve, the rate-controlled
-flow curve of the same phi from a study CSV of ../flowcurve (regime (a)).
+flow curve of the same phi from a study CSV of ../flowcurve (regime (a)). A cross marks a
+state whose largest overlap is above 2 % of d_ij (CSV column max_overlap; the hard-particle
+limit not held there).
 
     ./plot_sweep.py sweep.csv --model ../../build/lubeclm-model --phi 0.56
     ./plot_sweep.py scurve_phi0.57.csv --phi 0.57 --flowcurve ../flowcurve/results_fit.csv --table
@@ -30,6 +32,8 @@ except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "model"))
+sys.path.insert(0, os.path.join(HERE, "..", "workflow"))
+import run_rules  # noqa: E402
 import sweep  # noqa: E402
 from model_params import figure_params  # noqa: E402
 
@@ -44,8 +48,14 @@ def flowcurve_points(path, phi):
         rate, eta, se = float(r["gdot_over_gdot0"]), float(r["eta_r"]), float(r["eta_r_se"])
         out.append(dict(sigma_hat=eta * rate / (1.5 * math.pi),
                         sigma_hat_err=se * rate / (1.5 * math.pi), rate_hat=rate,
-                        rate_hat_err=0.0, eta_r=eta, eta_r_err=se, seeds=r["seeds"], N=r["N"]))
+                        rate_hat_err=0.0, eta_r=eta, eta_r_err=se, seeds=r["seeds"], N=r["N"],
+                        max_overlap=r["max_overlap"]))
     return out
+
+
+def flagged(row):
+    """A state above the 2 % overlap (a row without max_overlap is not)."""
+    return run_rules.overlap_flag(float(row.get("max_overlap") or math.nan))
 
 
 def model_curve(model, params, phi):
@@ -97,6 +107,11 @@ def main():
                      yerr=[float(r["rate_hat_err"]) for r in sel], label=f"DEM, {label}", **style)
         ax2.errorbar(x, [float(r["eta_r"]) for r in sel], xerr=xe,
                      yerr=[float(r["eta_r_err"]) for r in sel], label=f"DEM, {label}", **style)
+    crossed = [r for r in rows + flow if flagged(r)]
+    for ax, key in ((ax1, "rate_hat"), (ax2, "eta_r")):
+        ax.plot([float(r["sigma_hat"]) for r in crossed], [float(r[key]) for r in crossed], "x",
+                color="k", ms=9, mew=1.4, zorder=5,
+                label=run_rules.FLAG_LABEL if crossed and ax is ax1 else None)
     first = {True: True, False: True}
     for run in model_curve(args.model, args.params, args.phi):
         stable = run[-1]["stable"] in ("1", "true", "yes")    # run[0] joins the previous run

@@ -15,17 +15,26 @@ window: rate_cv (standard deviation of gdot over its mean), f_p5 and f_p95 (perc
 f) and episodes (frictional episodes per unit strain: rises of f through 1/2). A state that
 switches between the frictionless and the frictional branch shows rate_cv ~ 1, f_p5 ~ 0,
 f_p95 ~ 1. eta_r = <sigma_xy>/(eta_f <gdot>) over the window. Errors: standard error of the
-mean of 5 blocks of the window. A sweep over several packings (config `seeds`) has one row
-per run; combine() gives the mean over packings with the standard error of their spread.
+mean of 5 blocks of the window. Then mean_overlap (its mean over the window) and max_overlap
+(the largest line, in d_ij), overlap_flag (1 above 2 %), the kn and dt of the run and
+sample_stride (the stride of its time series). A sweep over several packings (config `seeds`)
+has one row per run; combine() gives the mean over packings with the standard error of their
+spread.
 Config keys beyond the points: kn (contact stiffness, default 1e4), dt (default 1e-4),
-min_strain (> 0: every run shears this far in real strain, `strain` then caps its steps) and
-gain, average (the stress controller's k and gamma_a, defaults 20 and 0.0125).
+rate0 (default 0.05), integrate (default nve/sphere/clm; nve/sphere past the squeeze limit is
+refused), min_strain (> 0: every run shears this far in real strain, `strain` then caps its
+steps), gain, average (the stress controller's k and gamma_a, defaults 20 and 0.0125) and
+hard_particle (default true): kn of each point from the stress it is expected to reach (the
+imposed sigma_xy = eta_f etar0 rate0 at imposed stress; the flow-curve study's at imposed
+rate), kn = max(kn, c sigma_xy d / 0.01) and dt = min(dt, 0.2 sqrt(m/kn))
+(../workflow/run_rules.py); false keeps kn and dt for every point (the committed sweeps).
 
     sweep.py --config config/phi0.56.yaml      # lists the points
     sweep.py --analyse RUNDIR                  # the averages of one finished run
     sweep.py --table runs_scurve_phi0.58       # the finished runs of a sweep, packings combined
 """
 import argparse
+import collections
 import csv
 import glob
 import json
@@ -42,9 +51,18 @@ except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(REPO, "examples", "flowcurve"))
+sys.path.insert(0, os.path.join(REPO, "examples", "workflow"))
+import run_rules  # noqa: E402
+import study  # noqa: E402
+
 COLUMNS = ["control", "phi", "imposed", "seed", "sigma_hat", "sigma_hat_err", "rate_hat", "rate_hat_err",
-           "eta_r", "eta_r_err", "f", "Z_frictional", "strain", "rate_cv", "f_p5", "f_p95", "episodes"]
+           "eta_r", "eta_r_err", "f", "Z_frictional", "strain", "rate_cv", "f_p5", "f_p95", "episodes",
+           "mean_overlap", "max_overlap", "overlap_flag", "kn", "dt", "sample_stride"]
 FLUCTUATIONS = ("rate_cv", "f_p5", "f_p95", "episodes")
+ETA_F = 1.0
+# in.stress_control's defaults
+KN, DT, RATE0, IMPLICIT = 1.0e4, 1.0e-4, 0.05, "nve/sphere/clm"
 
 
 def expected_eta_r(sigma_hat):
@@ -60,8 +78,11 @@ def points_of(config):
     N, phi = int(config["N"]), float(config["phi"])
     seeds = [int(s) for s in config["seeds"]] if "seeds" in config else [int(config["seed"])]
     default_strain = float(config["strain"])
-    extra = {k: config[k] for k in ("kn", "min_strain", "dt", "gain", "average") if k in config}
-    dt = float(config.get("dt", 1e-4))
+    extra = {k: config[k] for k in ("kn", "min_strain", "dt", "gain", "average", "rate0", "integrate")
+             if k in config}
+    kn_base, dt_base = float(config.get("kn", KN)), float(config.get("dt", DT))
+    rate0, integrate = float(config.get("rate0", RATE0)), str(config.get("integrate", IMPLICIT))
+    hard = bool(config.get("hard_particle", True))
     pts = []
     for control in ("stress", "rate"):
         for item, seed in [(i, s) for i in config.get(control) or [] for s in seeds]:
@@ -73,13 +94,25 @@ def points_of(config):
                 etar0 = item.get("etar0")
                 guess = float(etar0) if etar0 is not None else expected_eta_r(value)
                 var.update(sigma_hat=f"{value:g}", etar0=f"{guess:.6g}")
+                sigma = ETA_F * guess * rate0    # the imposed sigma_xy
             else:
                 var.update(rate_hat=f"{value:g}")
-            # steps of the run: strain at rate0 (0.05 unless the config says otherwise)
-            steps = round(strain / (float(config.get("rate0", 0.05)) * dt))
+                # the flow-curve study's regime (a) is this run at gdot 0.05
+                sigma = study.expected_stress("a", phi, value) * rate0 / study.GDOT_A
             name = f"{control}_{value:g}" + (f"_seed{seed}" if len(seeds) > 1 else "")
+            kn, dt = kn_base, dt_base
+            if hard:
+                kn = run_rules.hard_particle_kn(sigma, kn_base)
+                dt = run_rules.hard_particle_step(dt_base, kn)
+            run_rules.refuse_unstable_explicit(name, integrate, dt, ETA_F)
+            if kn != kn_base:
+                var["kn"] = f"{kn:.6g}"
+            if dt != dt_base:
+                var["dt"] = f"{dt:.6g}"
+            # steps of the run: strain at rate0
+            steps = round(strain / (rate0 * dt))
             pts.append(dict(name=name, control=control, value=value, phi=phi, seed=seed,
-                            N=N, steps=steps, var=var))
+                            N=N, steps=steps, kn=kn, dt=dt, integrate=integrate, var=var))
     return pts
 
 
@@ -111,10 +144,15 @@ def control_of(rundir):
     return found[0]
 
 
-def analyse(rundir, control):
-    """Averages of one run over the second half of its strain."""
+def series_of(rundir, control):
     path, = glob.glob(os.path.join(rundir, f"{control}_*.dat"))
-    data = np.loadtxt(path)
+    return path
+
+
+def analyse(rundir, control):
+    """Averages of one run over the second half of its strain (the overlaps NaN for a series
+    written before in.stress_control recorded them)."""
+    data = np.atleast_2d(np.loadtxt(series_of(rundir, control)))
     strain, gdot, sigma, f, z = data[:, 1], data[:, 2], data[:, 3], data[:, 4], data[:, 5]
     keep = strain >= 0.5 * strain[-1]
     blocks = np.array_split(np.flatnonzero(keep), 5)
@@ -129,13 +167,15 @@ def analyse(rundir, control):
     # that stalls and flows in turn (a mean of ratios would weigh the stalls without bound)
     eta = s_mean / g_mean
     rises = np.count_nonzero((window[1:] > 0.5) & (window[:-1] <= 0.5))
+    mean_ov, max_ov = (data[keep, 6].mean(), data[keep, 7].max()) if data.shape[1] >= 8 else (math.nan,) * 2
     return dict(sigma_hat=s_mean / fcl, sigma_hat_err=s_err / fcl,
                 rate_hat=g_mean / gdot0, rate_hat_err=g_err / gdot0,
                 eta_r=eta, eta_r_err=eta * math.hypot(s_err / s_mean, g_err / g_mean),
                 f=window.mean(), Z_frictional=z[keep].mean(),
                 strain=strain[-1], rate_cv=rates.std() / rates.mean(),
                 f_p5=np.percentile(window, 5), f_p95=np.percentile(window, 95),
-                episodes=rises / (strain[-1] - strain[keep][0]))
+                episodes=rises / (strain[-1] - strain[keep][0]),
+                mean_overlap=mean_ov, max_overlap=max_ov, overlap_flag=run_rules.overlap_flag(max_ov))
 
 
 def combine(rows):
@@ -152,10 +192,17 @@ def combine(rows):
             row[key] = values.mean()
             row[key + "_err"] = (values.std(ddof=1) / math.sqrt(len(values)) if len(values) > 1
                                  else float(items[0][key + "_err"]))
-        # the fluctuations: older CSVs lack them
-        for key in ("f", "Z_frictional", "strain") + FLUCTUATIONS:
-            if all(r.get(key) not in (None, "") for r in items):
+        # the fluctuations and overlaps: older CSVs lack them
+        present = lambda key: all(r.get(key) not in (None, "") for r in items)    # noqa: E731
+        for key in ("f", "Z_frictional", "strain", "mean_overlap") + FLUCTUATIONS:
+            if present(key):
                 row[key] = float(np.mean([float(r[key]) for r in items]))
+        for key in ("max_overlap", "overlap_flag"):
+            if present(key):
+                row[key] = max(float(r[key]) for r in items)
+        for key in ("kn", "dt", "sample_stride"):
+            if present(key):
+                row[key] = float(items[0][key])
         row["min_strain"] = min(float(r["strain"]) for r in items)
         out.append(row)
     return out
@@ -195,9 +242,13 @@ def verdict(branch):
 
 
 def row_of(point, rundir):
-    """The CSV row of one finished run of a point (points_of())."""
+    """The CSV row of one finished run of a point (points_of()): its averages, kn and dt, and
+    the sampling stride of its series (NaN where a point or series predates them)."""
     return dict(control=point["control"], phi=point["phi"], imposed=point["value"], seed=point["seed"],
-                **{k: float(v) for k, v in analyse(rundir, point["control"]).items()})
+                **{k: v if k == "overlap_flag" else float(v)
+                   for k, v in analyse(rundir, point["control"]).items()},
+                kn=float(point.get("kn", math.nan)), dt=float(point.get("dt", math.nan)),
+                sample_stride=run_rules.sample_stride(series_of(rundir, point["control"])))
 
 
 def finished_rows(runs):
@@ -215,7 +266,7 @@ def markdown_table(rows):
     over packings with their errors, and the fluctuations in time where the CSV has them."""
     g = lambda x, n=3: f"{float(x):.{n}g}"    # noqa: E731
     head = ["imposed sigma_xy/P*", "packings", "sigma_xy/P*", "gdot/gdot_0", "eta_r", "f", "Z_fr",
-            "rate CV", "f (5-95 %)", "episodes per strain", "min strain"]
+            "rate CV", "f (5-95 %)", "episodes per strain", "min strain", "largest overlap / d_ij"]
     lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
     for r in rows:
         if r["control"] != "stress":
@@ -227,9 +278,27 @@ def markdown_table(rows):
                  f"{float(r['Z_frictional']):.2f}",
                  f"{r['rate_cv']:.2f}" if has else "",
                  f"{r['f_p5']:.2f}-{r['f_p95']:.2f}" if has else "",
-                 f"{r['episodes']:.1f}" if has else "", f"{float(r['min_strain']):.1f}"]
+                 f"{r['episodes']:.1f}" if has else "", f"{float(r['min_strain']):.1f}",
+                 overlap_cell(r)]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
+
+
+def overlap_cell(row):
+    """The largest overlap of a combined row for the table, marked where flagged (blank in a
+    CSV without it)."""
+    if "max_overlap" not in row or math.isnan(float(row["max_overlap"])):
+        return ""
+    return f"{float(row['max_overlap']):.3f}" + (" (> 2 %)" if float(row["overlap_flag"]) else "")
+
+
+def sampling_of_runs(runs):
+    """The sampling strides of the series of a sweep's finished runs, in words."""
+    counts = collections.Counter()
+    for done in sorted(glob.glob(os.path.join(runs, "*", "done.json"))):
+        rundir = os.path.dirname(done)
+        counts[run_rules.series_sampling(series_of(rundir, control_of(rundir)))] += 1
+    return "; ".join(f"{run_rules.describe_sampling(k)}: {n} run(s)" for k, n in counts.items())
 
 
 def write_csv(rows, path):
@@ -252,9 +321,13 @@ def main():
         rows = combine(finished_rows(args.table))
         print(markdown_table(rows))
         print(verdict(decreasing_branch(rows))[0])
+        print("series:", sampling_of_runs(args.table))
         return
     if args.analyse:
-        for k, v in analyse(args.analyse, control_of(args.analyse)).items():
+        control = control_of(args.analyse)
+        series = series_of(args.analyse, control)
+        print(f"series: {run_rules.describe_sampling(run_rules.series_sampling(series))}")
+        for k, v in analyse(args.analyse, control).items():
             print(f"{k:14s} {v:.6g}")
         return
     with open(args.config) as f:

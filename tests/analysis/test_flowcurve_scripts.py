@@ -1,12 +1,18 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-2.0-only
 # The flow-curve study's scripts (examples/flowcurve): block averages of known
-# series, a summary that recovers the parameters of synthetic output files, the CSV's
-# columns, and the workflow skipping finished points and restarting partial ones (with a
-# stand-in lmp).
+# series, a summary that recovers the parameters of synthetic output files (and the sampling
+# stride their first line records), the CSV's columns, and the workflow skipping finished
+# points and restarting partial ones (with a stand-in lmp). The rules of ../workflow/run_rules.py
+# as the studies use them, against values worked out by hand from the committed CSVs: the
+# squeeze limit against the one LAMMPS prints, the hard-particle kn and dt of flow points, the
+# interpolated expected stress, the refusal of an explicit step past the limit, the 2 % overlap
+# flag in the CSV and in the figures.
 #   usage: test_flowcurve_scripts.py <examples/flowcurve folder>
 
+import csv
 import json
+import math
 import os
 import re
 import subprocess
@@ -22,6 +28,9 @@ except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy
 
 FLOWCURVE = os.path.abspath(sys.argv[1])
 sys.path.insert(0, FLOWCURVE)
+import lfdem_comparison  # noqa: E402
+import make_figures  # noqa: E402
+import run_rules  # noqa: E402 (study.py put ../workflow on the path)
 import study  # noqa: E402
 import summarize  # noqa: E402
 
@@ -42,7 +51,8 @@ def write_run(folder, eta_r, slope, xi):
     strain = np.arange(1, 301) * 0.01
     ncol = len(summarize.SERIES)
     with open(os.path.join(folder, "shear_point.dat"), "w") as f:
-        f.write("# Time-averaged data\n# step strain ...\n")
+        f.write("# fix series: ave/time Nevery 5 Nrepeat 200 Nfreq 1000\n"
+                "# Time-averaged data\n# step strain ...\n")
         for k, s in enumerate(strain):
             cols = [eta_r + (0.5 if k % 2 else -0.5) if s < 1.0 else eta_r] + [0.1] * (ncol - 1)
             if s < 1.0:
@@ -67,6 +77,12 @@ def test_summarize(folder):
     assert abs(s["eta_r"][0] - 42.0) < 1e-9 and s["eta_r"][1] < 1e-9, s["eta_r"]
     assert abs(s["D_x"][0] - 0.37) < 1e-9, s["D_x"]
     assert abs(s["xi"][0] - 1.3) < 1e-9, s["xi"]
+    assert abs(s["mean_overlap"][0] - 0.1) < 1e-12 and s["max_overlap"] == (0.1, 0.0), s
+    # the stride the series records, in the summary of the workflow and in summarize.py's output
+    assert study.summary_of(folder, dict(discard=1.0), 1.0)["sample_stride"] == 5
+    out = subprocess.run([sys.executable, os.path.join(FLOWCURVE, "summarize.py"), folder],
+                         capture_output=True, text=True, check=True).stdout
+    assert "samples every 5 steps, each line the mean of 200 over 1000 steps" in out, out
 
 
 def test_resume(folder):
@@ -129,20 +145,147 @@ def test_csv_format(folder):
     then each quantity of summarize.py (max_overlap aside) with its error, D_x, xi,
     max_overlap and core_hours_per_strain (study.py's docstring)."""
     quantities = summarize.SERIES[:-1] + ["D_x", "xi"]
+    assert quantities[-3:] == ["mean_overlap", "D_x", "xi"], quantities
     header = (["regime", "set", "phi", "gdot_over_gdot0", "St", "hmax", "N", "seeds", "strain",
                "discard"] + [c for q in quantities for c in (q, q + "_se")]
-              + ["max_overlap", "core_hours_per_strain"])
-    config = dict(study="fmt", N=10, strain=3.0, discard=1.0, seeds=[1], rates=dict(a=[0.01]),
+              + ["max_overlap", "overlap_flag", "kn", "dt", "sample_stride", "core_hours_per_strain"])
+    config = dict(study="fmt", N=10, strain=3.0, discard=1.0, seeds=[1], rates=dict(a=[0.01, 1.0]),
                   phis=dict(a=[0.5]), only=["a"])
-    p = study.points_of(study.study_of(config))[0]
-    summary = {k: [1.0, 0.1] for k in summarize.SERIES + ["D_x", "xi"]}
+    low, high = study.points_of(study.study_of(config))
+    items = []
+    for p, overlap in ((low, 0.015), (high, 0.03)):
+        summary = {k: [1.0, 0.1] for k in summarize.SERIES + ["D_x", "xi"]}
+        summary["max_overlap"] = [overlap, 0.0]
+        items.append(dict(point=p, wall_seconds=36.0, sample_stride=5, summary=summary))
     path = os.path.join(folder, "x.csv")
-    study.write_csv(study.rows_of([dict(point=p, wall_seconds=36.0, summary=summary)]), path)
+    study.write_csv(study.rows_of(items), path)
     with open(path) as f:
         assert f.readline().strip().split(",") == header
-        row = f.readline().strip().split(",")
-    assert row[:10] == ["a", "viscous", "0.5", "0.01", "0.05", "0.05", "10", "1", "3", "1"], row
-    assert row[-1] == "%.6g" % (36.0 / 3600 / 3.0), row
+        rows = [line.strip().split(",") for line in f]
+    assert rows[0][:10] == ["a", "viscous", "0.5", "0.01", "0.05", "0.05", "10", "1", "3", "1"], rows[0]
+    assert rows[0][-1] == "%.6g" % (36.0 / 3600 / 3.0), rows[0]
+    # the set's kn and the regime's dt at these small stresses; flagged above 2 % only
+    assert rows[0][-6:-1] == ["0.015", "0", "100000", "0.0002", "5"], rows[0]
+    assert rows[1][-6:-1] == ["0.03", "1", "100000", "0.0002", "5"], rows[1]
+
+
+def fit_stress(regime, phi, rate, hmax=0.05, csv_name="results_fit.csv"):
+    """sigma_xy = eta_f gdot eta_r (eta_f = 1, gdot = St) of one committed point, read here."""
+    with open(os.path.join(FLOWCURVE, csv_name)) as f:
+        row, = [r for r in csv.DictReader(f) if r["regime"] == regime and float(r["phi"]) == phi
+                and float(r["gdot_over_gdot0"]) == rate and float(r["hmax"]) == hmax]
+    return float(row["St"]) * float(row["eta_r"])
+
+
+def test_squeeze_limit_as_lammps_prints_it():
+    """run_rules.lubrication_time is the m/(6 pi eta a_sq(h_min)) of pair lubricate/clm's
+    settings line (the committed reference log: eta_f = 1, h_min = 0.001 d_ij, d = 1, 1.4,
+    kn 1e5), and its explicit limit half of it; a second case, eta_f 2.5 and h_min 0.002
+    d_ij, as build/lmp printed it (8.791e-05, 2026-12-21)."""
+    with open(os.path.join(FLOWCURVE, "log.21Dec26.flowcurve.viscous.g++.1")) as f:
+        text = " ".join(f.read().split())
+    m = re.search(r"eta_f = 1, gap floor hmin = 0.001 d_ij.*?limits 0.2 sqrt\(m/kn\) = (\S+) and "
+                  r"m/\(6 pi eta a_sq\(h_min\)\) = ([0-9.e+-]+)", text)
+    assert m, "no settings line of the viscous run in the reference log"
+    assert "%.4g" % run_rules.lubrication_time(1.0) == m.group(2), m.group(2)
+    assert "%.4g" % run_rules.contact_limit(1e5) == m.group(1), m.group(1)
+    assert "%.4g" % run_rules.lubrication_time(2.5, hmin=0.002) == "8.791e-05"
+    assert abs(run_rules.explicit_squeeze_limit(1.0) / (0.5 * float(m.group(2))) - 1.0) < 5e-4
+
+
+def test_hard_particle_rule():
+    """kn = max(the set's, 2e4 sigma_xy d) rounded up to 2 digits (c = 200, 1 %); dt follows."""
+    kns = [run_rules.hard_particle_kn(s, 1e5) for s in (0.5, 5.0, 50.0, 164.0, 500.0)]
+    assert kns == [1e5, 1e5, 1e6, 3.3e6, 1e7], kns    # 2e4 x 164 = 3.28e6 -> 3.3e6
+    assert run_rules.hard_particle_kn(1e-3, 1e11) == 1e11    # never softer than the set's
+    # 0.2 sqrt((pi/12)/3.3e6) = 5.633e-5 -> 5.6e-5; kn 1e5: 3.236e-4, the regime's 2e-4 wins
+    assert run_rules.hard_particle_step(2e-4, 3.3e6) == 5.6e-5
+    assert run_rules.hard_particle_step(2e-4, 1e5) == 2e-4
+    # the constant covers the committed hard points: largest overlap <= 2 %, regimes (a), (b)
+    c = []
+    for name in ("results_fit.csv", "results_reduced.csv"):
+        with open(os.path.join(FLOWCURVE, name)) as f:
+            for r in csv.DictReader(f):
+                kn = {"viscous": 1e5, "onset_st1": 1e6}.get(r["set"])
+                if kn and float(r["max_overlap"]) <= 0.02:
+                    c.append(float(r["max_overlap"]) * kn / (float(r["St"]) * float(r["eta_r"])))
+    assert len(c) == 60 and 180 < max(c) <= run_rules.OVERLAP_PER_STRESS, (len(c), max(c))
+
+
+def test_expected_stress():
+    """ln sigma_xy linear in phi and ln rate between the committed points, held beyond."""
+    s56, s57 = fit_stress("a", 0.56, 1.0), fit_stress("a", 0.57, 1.0)
+    assert abs(s57 - 164.0025) < 1e-9, s57    # eta_r 3280.05 at gdot 0.05
+    assert abs(study.expected_stress("a", 0.57, 1.0) - s57) < 1e-9
+    assert abs(study.expected_stress("a", 0.565, 1.0) - math.sqrt(s56 * s57)) < 1e-9
+    s57_03 = fit_stress("a", 0.57, 0.3)
+    assert abs(study.expected_stress("a", 0.57, math.sqrt(0.3)) - math.sqrt(s57_03 * s57)) < 1e-9
+    # beyond the measured phi (0.59 only in results_reduced.csv) and rates: the nearest
+    s59 = fit_stress("a", 0.59, 1.0, csv_name="results_reduced.csv")
+    assert abs(study.expected_stress("a", 0.60, 1.0) - s59) < 1e-9
+    assert abs(study.expected_stress("a", 0.57, 3.0) - s57) < 1e-9
+    # h_max 0.5: its own points where there are any
+    s_h = fit_stress("a", 0.55, 1.0, hmax=0.5, csv_name="results_reduced.csv")
+    assert abs(study.expected_stress("a", 0.55, 1.0, hmax=0.5) - s_h) < 1e-9
+
+
+def test_flow_points_follow_the_rule():
+    """Regime (a) at phi 0.57, rate 1: kn 3.3e6 (kt 2/7 of it in in.flowcurve), dt 5.6e-5, the
+    steps and the series stride with them; at rate 0.01 the set's kn and the regime's dt;
+    hard_particle: false keeps the set's kn and dt everywhere."""
+    config = dict(study="hp", N=10, strain=3.0, discard=1.0, seeds=[1], rates=dict(a=[0.01, 1.0]),
+                  phis=dict(a=[0.57]), only=["a"])
+    low, high = study.points_of(study.study_of(config))
+    assert (high["kn"], high["dt"], high["var"]["kn"], high["var"]["dt"]) == (3.3e6, 5.6e-5, "3.3e+06", 5.6e-5)
+    assert high["steps"] == 1071429 and high["var"]["nout"] == 3570, high    # 3 / (0.05 x 5.6e-5)
+    assert (low["kn"], low["dt"], "kn" in low["var"]) == (1e5, 2e-4, False), low
+    soft = study.points_of(study.study_of(dict(config, hard_particle=False)))
+    assert all((p["kn"], p["dt"], "kn" in p["var"]) == (1e5, 2e-4, False) for p in soft), soft
+    # regime (b) at phi 0.57, rate 1: sigma_xy = 10 x eta_r; kn from it, never below the set's 1e6
+    b = study.points_of(study.study_of(dict(config, rates=dict(b=[1.0]), phis=dict(b=[0.57]), only=["b"])))
+    expected_kn = math.ceil(2e4 * fit_stress("b", 0.57, 1.0) / 1e7 - 1e-9) * 1e7    # 2 digits, e8
+    assert b[0]["kn"] == expected_kn and b[0]["kn"] > 1e6, (b[0]["kn"], expected_kn)
+
+
+def test_explicit_past_the_limit_is_refused():
+    """fix nve/sphere (config integrate) at the regime's dt 2e-4 is past 5.5e-5: refused with
+    the point's name; regime (c) at 3e-7 is below it and runs explicitly; the LF_DEM comparison's
+    runs pass, and the same run at dt 1e-4 would not."""
+    config = dict(study="ex", N=10, strain=3.0, discard=1.0, seeds=[1], rates=dict(a=[0.01], c=[1e-5]),
+                  phis=dict(a=[0.5], c=[0.5]), only=["a"], integrate="nve/sphere")
+    try:
+        study.points_of(study.study_of(config))
+    except ValueError as e:
+        assert "a_phi0.5_rate0.01_seed1" in str(e) and "past the explicit squeeze limit 5.52e-05" in str(e), e
+    else:
+        raise AssertionError("an explicit point at dt 2e-4 was accepted")
+    c, = study.points_of(study.study_of(dict(config, only=["c"])))
+    assert c["var"]["integrate"] == "nve/sphere" and c["dt"] == 3e-7, c
+    for run in lfdem_comparison.runs():
+        lfdem_comparison.point_of(*run)
+    try:
+        lfdem_comparison.point_of("x", 0.05, 1e5, 0.05, 1e-4, "nve/sphere")
+    except ValueError:
+        pass
+    else:
+        raise AssertionError("lfdem_comparison accepted an explicit run at dt 1e-4")
+
+
+def test_flagged_points_in_the_figures(folder):
+    """The points above 2 % overlap get a cross (one legend entry per axes), the others not."""
+    rows = [dict(regime="a", hmax=0.05, phi=phi, gdot_over_gdot0=rate, St=0.05, eta_r=10.0 * phi,
+                 eta_r_se=0.1, max_overlap=overlap)
+            for phi, rate, overlap in ((0.5, 0.01, 0.001), (0.5, 1.0, 0.03), (0.55, 1.0, 0.025),
+                                       (0.55, 0.01, 0.02))]
+    fig, ax = make_figures.plt.subplots()
+    make_figures.versus_phi(ax, rows, "eta_r", "k", "total")
+    crosses = [line for line in ax.get_lines() if line.get_marker() == "x"]
+    assert sorted(x for line in crosses for x in line.get_xdata()) == [0.5, 0.55], crosses
+    labels = ax.get_legend_handles_labels()[1]
+    assert labels.count(run_rules.FLAG_LABEL) == 1, labels
+    make_figures.plt.close(fig)
+    make_figures.flow_curves(rows, None, os.path.join(folder, "flow_curves.png"))
+    assert os.path.getsize(os.path.join(folder, "flow_curves.png")) > 0
 
 
 def main():
@@ -151,9 +294,18 @@ def main():
         test_summarize(d)
     with tempfile.TemporaryDirectory() as d:
         test_csv_format(d)
+    test_squeeze_limit_as_lammps_prints_it()
+    test_hard_particle_rule()
+    test_expected_stress()
+    test_flow_points_follow_the_rule()
+    test_explicit_past_the_limit_is_refused()
+    with tempfile.TemporaryDirectory() as d:
+        test_flagged_points_in_the_figures(d)
     with tempfile.TemporaryDirectory() as d:
         test_resume(d)
-    print("flow-curve scripts: block averages, summary, CSV columns and workflow resume OK")
+    print("flow-curve scripts: block averages, summary and its stride, CSV columns, the squeeze "
+          "limit against LAMMPS, the hard-particle rule and its flag, the explicit refusal and "
+          "workflow resume OK")
 
 
 if __name__ == "__main__":

@@ -6,9 +6,13 @@
 # (the fall of the rate with rising stress, in standard errors); the fluctuations in time
 # of one (switching) run, the viscosity <sigma>/<gdot> of a stalling one, the fluctuations of
 # packings combined; the rows of a sweep still going; the controller settings of a config on
-# the command line of its runs; the control mode of a run folder, from its time series.
+# the command line of its runs; the control mode of a run folder, from its time series. The
+# hard-particle rule of the points (kn and dt from the imposed stress, or from the flow-curve
+# study's at imposed rate), the refusal of an explicit step past the squeeze limit, the overlaps,
+# kn, dt and sampling stride of a run's row, and the 2 % overlap flag in the table and the figure.
 #   usage: test_stress_sweep.py <examples/stress_control folder>
 
+import csv
 import json
 import math
 import os
@@ -16,6 +20,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.abspath(sys.argv[1]))
+import plot_sweep  # noqa: E402
 import sweep  # noqa: E402
 
 
@@ -60,15 +65,20 @@ def test_decreasing_branch():
     assert sweep.decreasing_branch(list(reversed(rising))) is None
 
 
-def write_run(rundir, samples):
-    """A hand-made run at F_CL = 3: samples (strain, gdot, sigma_xy, f)."""
+def write_run(rundir, samples, overlaps=None):
+    """A hand-made run at F_CL = 3: samples (strain, gdot, sigma_xy, f), and per sample
+    (mean, largest overlap) in the columns in.stress_control writes after Z (without overlaps:
+    a series of the older input, which has neither them nor its sampling line)."""
     os.makedirs(rundir, exist_ok=True)
     with open(os.path.join(rundir, "log.lammps"), "w") as log:
         log.write("stress control: phi = 0.57, F_CL = 3, gdot_0 = 0.63662, P* = 3\n")
     with open(os.path.join(rundir, "stress_1.dat"), "w") as dat:
+        if overlaps:
+            dat.write("# fix series: ave/time Nevery 5 Nrepeat 200 Nfreq 1000\n")
         dat.write("# Time-averaged data for fix series\n# step strain gdot sigma_xy f Z_frictional\n")
         for i, (strain, gdot, sigma, f) in enumerate(samples):
-            dat.write(f"{1000 * (i + 1)} {strain} {gdot} {sigma} {f} 2.0\n")
+            extra = " %g %g" % overlaps[i] if overlaps else ""
+            dat.write(f"{1000 * (i + 1)} {strain} {gdot} {sigma} {f} 2.0{extra}\n")
 
 
 def analysed_run(samples):
@@ -154,12 +164,95 @@ def test_combine_fluctuations():
     assert "| 1 | 3 |" in table and "0.20-0.90 | 2.0 |" in table, table
     old, = sweep.combine([{k: v for k, v in r.items() if k not in sweep.FLUCTUATIONS} for r in rows])
     assert not any(k in old for k in sweep.FLUCTUATIONS), old
-    assert "| 0.50 | 2.00 |  |  |  | 10.0 |" in sweep.markdown_table([old]), sweep.markdown_table([old])
+    assert "| 0.50 | 2.00 |  |  |  | 10.0 |  |" in sweep.markdown_table([old]), sweep.markdown_table([old])
+
+
+def test_overlaps_of_a_run():
+    """The window (strain >= 4.875: samples 20-39) of a run whose largest overlap peaks at
+    0.025 at sample 30 (0.05 at sample 5, outside it) and whose mean overlap is 0.004 in it:
+    max 0.025, mean 0.004, flagged; the row has the point's kn and dt and the stride 5; the
+    packings combined keep the largest and the flag, and the table shows it."""
+    samples = [(0.25 * i, 1.0, 3.0, 0.9) for i in range(1, 40)]
+    overlaps = [(0.002 if i < 20 else 0.004, 0.05 if i == 5 else 0.025 if i == 30 else 0.01)
+                for i in range(1, 40)]
+    with tempfile.TemporaryDirectory() as top:
+        run = os.path.join(top, "stress_1")
+        write_run(run, samples, overlaps)
+        point = dict(control="stress", phi=0.57, value=1.0, seed=1, kn=2.8e5, dt=1.9e-4)
+        row = sweep.row_of(point, run)
+        old = os.path.join(top, "old")
+        write_run(old, samples)
+        old_row = sweep.row_of(dict(point, seed=2), old)
+    assert abs(row["max_overlap"] - 0.025) < 1e-15 and abs(row["mean_overlap"] - 0.004) < 1e-15, row
+    assert row["overlap_flag"] == 1 and (row["kn"], row["dt"], row["sample_stride"]) == (2.8e5, 1.9e-4, 5), row
+    assert math.isnan(old_row["max_overlap"]) and old_row["overlap_flag"] == 0, old_row
+    assert math.isnan(old_row["sample_stride"]), old_row
+    one, = sweep.combine([row, dict(row, seed=2, max_overlap=0.012, overlap_flag=0, mean_overlap=0.002)])
+    assert (one["max_overlap"], one["overlap_flag"]) == (0.025, 1), one
+    assert abs(one["mean_overlap"] - 0.003) < 1e-15, one
+    assert "| 0.025 (> 2 %) |" in sweep.markdown_table([one]), sweep.markdown_table([one])
+    # plot_sweep crosses the flagged states: from a CSV's strings, or without the column
+    assert [plot_sweep.flagged(r) for r in (dict(max_overlap="0.03"), dict(max_overlap="0.015"),
+                                            dict(max_overlap=""), {})] == [1, 0, 0, 0]
+
+
+def test_sampling_of_runs():
+    """--table says with which stride the finished runs of a sweep were sampled."""
+    samples = [(0.25 * i, 1.0, 3.0, 0.9) for i in range(1, 40)]
+    with tempfile.TemporaryDirectory() as runs:
+        for name, overlaps in (("stress_1", [(0.001, 0.002)] * 39), ("stress_2", None)):
+            write_run(os.path.join(runs, name), samples, overlaps)
+            with open(os.path.join(runs, name, "done.json"), "w") as f:
+                json.dump(dict(point=dict(control="stress", phi=0.57, value=1.0, seed=1)), f)
+        text = sweep.sampling_of_runs(runs)
+    assert "samples every 5 steps, each line the mean of 200 over 1000 steps: 1 run(s)" in text, text
+    assert "sampling stride not recorded" in text, text
+
+
+def fit_stress(phi, rate):
+    """sigma_xy of the flow-curve study's regime (a) point (gdot 0.05), read here."""
+    with open(os.path.join(sys.argv[1], "..", "flowcurve", "results_fit.csv")) as f:
+        row, = [r for r in csv.DictReader(f) if r["regime"] == "a" and float(r["phi"]) == phi
+                and float(r["gdot_over_gdot0"]) == rate and float(r["hmax"]) == 0.05]
+    return 0.05 * float(row["eta_r"])
+
+
+def test_points_follow_the_hard_particle_rule():
+    """Imposed sigma_xy = etar0 x rate0: 280 x 0.05 = 14 -> kn 2e4 x 14 = 2.8e5, dt 0.2
+    sqrt((pi/12)/2.8e5) = 1.934e-4 -> 1.9e-4; 3300 x 0.05 = 165 -> kn 3.3e6, dt 5.6e-5; 29 x 0.05
+    = 1.45 -> below the config's kn 1e5, which stays with its dt. At imposed rate 1 the flow-curve
+    study's regime (a) stress at phi 0.57 (164.0 -> 3.3e6). hard_particle: false keeps kn, dt."""
+    config = dict(N=1000, phi=0.57, seed=1, strain=40, dt=2e-4, kn=1e5, min_strain=10,
+                  stress=[dict(value=1, etar0=280), dict(value=30, etar0=3300), dict(value=0.03, etar0=29)],
+                  rate=[1])
+    low_rate = sweep.points_of(config)
+    got = [(p["kn"], p["dt"], p["var"]["kn"], p["var"]["dt"], p["steps"]) for p in low_rate]
+    assert got[0] == (2.8e5, 1.9e-4, "280000", "0.00019", 4210526), got[0]    # 40 / (0.05 x 1.9e-4)
+    assert got[1] == (3.3e6, 5.6e-5, "3.3e+06", "5.6e-05", 14285714), got[1]
+    assert got[2] == (1e5, 2e-4, 1e5, 2e-4, 4000000), got[2]
+    assert abs(fit_stress(0.57, 1.0) - 164.0025) < 1e-9
+    assert got[3][:2] == (3.3e6, 5.6e-5), got[3]
+    assert all((p["kn"], p["dt"], p["steps"]) == (1e5, 2e-4, 4000000)
+               for p in sweep.points_of(dict(config, hard_particle=False)))
+
+
+def test_explicit_past_the_limit_is_refused():
+    """integrate nve/sphere at dt 1e-4 is past the squeeze limit 5.5e-5: refused, naming the
+    point; at 5e-5 it runs (hard_particle off, so that the rule does not change dt)."""
+    config = dict(N=300, phi=0.56, seed=1, strain=1, stress=[dict(value=2)], integrate="nve/sphere")
+    try:
+        sweep.points_of(config)
+    except ValueError as e:
+        assert "point stress_2:" in str(e) and "past the explicit squeeze limit" in str(e), e
+    else:
+        raise AssertionError("an explicit point at dt 1e-4 was accepted")
+    p, = sweep.points_of(dict(config, dt=5e-5, hard_particle=False))
+    assert p["var"]["integrate"] == "nve/sphere" and p["dt"] == 5e-5, p
 
 
 def test_points_pass_the_controller_settings():
     config = dict(N=1000, phi=0.57, seeds=[1, 2], strain=40, dt=2e-4, min_strain=10, gain=80,
-                  average=0.003125, stress=[dict(value=1, etar0=280)])
+                  average=0.003125, stress=[dict(value=1, etar0=280)], hard_particle=False)
     points = sweep.points_of(config)
     assert [p["name"] for p in points] == ["stress_1_seed1", "stress_1_seed2"], points
     args = sweep.lmp_args(points[0], "plugin.so")
@@ -172,6 +265,10 @@ def test_points_pass_the_controller_settings():
 
 if __name__ == "__main__":
     test_points_pass_the_controller_settings()
+    test_points_follow_the_hard_particle_rule()
+    test_explicit_past_the_limit_is_refused()
+    test_overlaps_of_a_run()
+    test_sampling_of_runs()
     test_combine()
     test_decreasing_branch()
     test_control_of_a_run()
@@ -179,4 +276,5 @@ if __name__ == "__main__":
     test_viscosity_of_a_stalling_run()
     test_combine_fluctuations()
     test_finished_rows()
-    print("stress-control sweep analysis: combine, decreasing_branch and the fluctuations as worked out")
+    print("stress-control sweep analysis: combine, decreasing_branch, the fluctuations, the overlaps and "
+          "their flag, the hard-particle rule and the explicit refusal as worked out")

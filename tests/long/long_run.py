@@ -35,6 +35,8 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "examples", "workflow"))
+import run_rules  # noqa: E402
 
 
 def read_series(path):
@@ -51,6 +53,12 @@ NBLOCK = 10
 NSIGMA = 4.0
 # the columns of the series (in.long_shear) that must be stationary
 STATIONARY = {"sigma_xy": 2, "P": 3, "ke": 4, "pe": 5, "max_overlap": 8}
+
+
+def every_of(steps):
+    """The sampling stride of a run of `steps` steps: odd (a step-to-step alternation cannot
+    alias into the samples), a divisor of steps, about steps/100 and at most 1000."""
+    return run_rules.odd_stride(steps, min(1000, steps // 100))
 
 
 def mean(x):
@@ -113,7 +121,7 @@ def self_test():
     return 0 if flagged_stationary <= 10 and missed_drift <= 2 else 1
 
 
-def main():
+def parser():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp"))
     ap.add_argument("--plugin", default=os.path.join(ROOT, "build", "lubricateclmplugin.so"))
@@ -127,7 +135,11 @@ def main():
     ap.add_argument("--workdir", default=".")
     ap.add_argument("--self-test", action="store_true",
                     help="only check the stationarity test on synthetic series")
-    args = ap.parse_args()
+    return ap
+
+
+def main():
+    args = parser().parse_args()
     if args.self_test:
         return self_test()
 
@@ -137,7 +149,7 @@ def main():
     for phi in args.phis:
         out = os.path.join(args.workdir, "long_phi%s_kn%s.dat" % (phi, args.kn))
         log = os.path.join(args.workdir, "long_phi%s_kn%s.log" % (phi, args.kn))
-        every = max(1, min(1000, args.steps // 100))
+        every = every_of(args.steps)
         cmd = [args.lmp, "-in", os.path.join(HERE, "in.long_shear"), "-log", log, "-screen", "none",
                "-var", "plugin", args.plugin, "-var", "packing", os.path.join(ROOT, "examples", "shear", "in.packing"),
                "-var", "N", str(args.N), "-var", "phi", phi, "-var", "steps", str(args.steps),
@@ -161,6 +173,7 @@ def main():
         print("| %s | %s | %d | %d | %.3g | %.4f | %.3g..%.3g | %.3g..%.3g | %.3g..%.3g | %.0f |" % (
             phi, args.kn, args.N, args.steps, rows[-1][1], maxov, min(ke), max(ke), min(pe), max(pe),
             min(sxy), max(sxy), wall))
+        print("   %s: %s" % (out, run_rules.describe_sampling(run_rules.series_sampling(out))))
         with open(log) as f:
             warnings = sorted({l.strip() for l in f if l.startswith("WARNING")})
         for w in warnings:

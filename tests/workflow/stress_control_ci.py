@@ -3,8 +3,9 @@
 # The stress-control sweep's workflow (examples/stress_control/Snakefile) at its CI size
 # (config/ci.yaml: one imposed-stress and one imposed-rate point, N = 300, strain 0.1),
 # in a temporary folder: the CSV has sweep.py's columns (of which the committed sweep CSVs,
-# older than its fluctuation columns, have the leading ones) and one row per point, the
-# imposed stress roughly held and the imposed rate exact; the PNG and provenance exist; a second
+# older than its fluctuation and overlap columns, have the leading ones) and one row per point,
+# the imposed stress roughly held and the imposed rate exact, the kn and dt of the hard-particle
+# rule, the overlaps and the odd sampling stride recorded; the PNG and provenance exist; a second
 # invocation reruns nothing.
 #   usage: stress_control_ci.py --lmp LMP --plugin PLUGIN --model LUBECLM_MODEL
 import argparse
@@ -53,6 +54,12 @@ def main():
         assert 1.0 < float(stress["sigma_hat"]) < 4.0, stress
         assert abs(float(rate["rate_hat"]) - 1.0) < 1e-4, rate
         assert float(rate["rate_hat_err"]) == 0.0, rate
+        # the rule's kn and dt (config/ci.yaml), measured overlaps, in.stress_control's stride 5
+        assert (float(stress["kn"]), float(stress["dt"])) == (4.2e5, 1e-4), stress
+        assert (float(rate["kn"]), float(rate["dt"])) == (1.1e6, 9.7e-5), rate
+        for r in rows:
+            assert 0.0 < float(r["mean_overlap"]) <= float(r["max_overlap"]) < 0.02, r
+            assert r["overlap_flag"] == "0" and float(r["sample_stride"]) == 5, r
         for f in ("sweep_ci.png", "sweep_ci.provenance.txt"):
             assert os.path.getsize(os.path.join(work, f)) > 0, f
         with open(os.path.join(work, "sweep_ci.provenance.txt")) as f:

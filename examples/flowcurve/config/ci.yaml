@@ -1,6 +1,7 @@
 # A CI-size study (tests/workflow): five tiny points through every rule, seconds each.
 # N = 300, strain 0.04 (averages over 0.02-0.04); regimes (a) at its two limits, (b) and (c)
-# at one rate each, and the 2D constraint at the short setting of its reference log.
+# at one rate each, and the 2D constraint at the short setting of its reference log. The
+# hard-particle rule is on (the default): (b) at rate 1 runs at kn 1.5e7, dt 2.6e-5.
 study: ci
 N: 300
 strain: 0.04

@@ -20,6 +20,7 @@ phis:
 limit_phis: []
 hmax: []
 only: [a, b, c]
+hard_particle: false      # results_fit.csv was made with each set's kn and the regime's dt
 force_pdf: true           # contact_forces.dump of every regime-(a) point: pdf_b, pdf_c
 ranks: 1
 speed: 3.4

@@ -17,6 +17,7 @@ phis:
 limit_phis: [0.59, 0.60]
 hmax: [0.5]
 only: [a, b, c, hmax, constraint2d]
+hard_particle: true       # kn per point from its expected stress (README.md, "Hard particles")
 ranks: 1
 speed: 3.0
 figures: "."

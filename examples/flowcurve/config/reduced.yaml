@@ -19,6 +19,7 @@ phis:
 limit_phis: [0.59]        # regime (a) at the two limits only
 hmax: [0.5]               # phi 0.55, regime (a), both limits
 only: [a, b, c, hmax, constraint2d]
+hard_particle: false      # results_reduced.csv was made with each set's kn and the regime's dt
 ranks: 1                  # MPI ranks per point
 speed: 3.0                # Matom-step/s of one core: the cost model (Slurm time limits, --dry-run)
 figures: "."              # where the PNGs go (relative to the study folder)

@@ -5,6 +5,7 @@
 #             --configfile examples/stress_control/config/phi0.56.yaml -j 2
 name: phi0.56
 output: sweep.csv          # the CSV (its PNG and provenance beside it)
+hard_particle: false       # sweep.csv was made with kn 1e4 at every point (README.md, "Hard particles")
 N: 300
 phi: 0.56
 seed: 12345

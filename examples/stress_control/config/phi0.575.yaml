@@ -1,6 +1,7 @@
 # A look closer to phi_m (README.md: sweep_phi0.575.csv, sweep_phi0.575.png).
 name: phi0.575
 output: sweep_phi0.575.csv
+hard_particle: false       # sweep_phi0.575.csv was made with kn 1e4 at every point (README.md, "Hard particles")
 N: 300
 phi: 0.575
 seed: 12345

@@ -6,6 +6,7 @@
 #             --rerun-triggers mtime --configfile examples/stress_control/config/scurve_phi0.57.yaml
 name: scurve_phi0.57
 output: scurve_phi0.57.csv
+hard_particle: false       # scurve_phi0.57.csv was made with kn 1e5 at every point (README.md, "Hard particles")
 N: 1000
 phi: 0.57
 seeds: [1, 2, 3]

@@ -7,6 +7,7 @@
 #             --rerun-triggers mtime --configfile examples/stress_control/config/scurve_phi0.57_k320.yaml
 name: scurve_phi0.57_k320
 output: scurve_phi0.57_k320.csv
+hard_particle: false       # scurve_phi0.57_k320.csv was made with kn 1e5 at every point (README.md, "Hard particles")
 gain: 320
 average: 0.00078125
 N: 1000

@@ -7,6 +7,7 @@
 #             --rerun-triggers mtime --configfile examples/stress_control/config/scurve_phi0.58.yaml
 name: scurve_phi0.58
 output: scurve_phi0.58.csv
+hard_particle: false       # scurve_phi0.58.csv was made with kn 1e5 at every point (README.md, "Hard particles")
 gain: 320                  # the stiff controller of scurve_phi0.57_k320.yaml (the default 20 let
 average: 0.00078125        # the branch states oscillate); gamma_a = 1/(4k), critically damped
 N: 1000
