@@ -293,22 +293,22 @@ struct DenseStep {
   double mass(int i) const { return 4.0 / 3.0 * PI * std::pow(c.radius[i], 3); }
   double inertia(int i) const { return 0.4 * mass(i) * c.radius[i] * c.radius[i]; }
   std::size_t size() const { return 6 * c.n; }
-  void apply(double *p, double *q)
+  double apply(double *p, double *q)
   {
     products++;
     for (std::size_t k = 0; k < size(); k++) q[k] = 0.0;
     add_resistance_product<6>(c.pairs, p, q, [](int) { return true; });
     for (int i = 0; i < c.n; i++)
       for (int k = 0; k < 6; k++)
-        q[6 * i + k] = (k < 3 ? mass(i) : inertia(i)) * p[6 * i + k] +
-            a * q[6 * i + k];
+        q[6 * i + k] = (k < 3 ? mass(i) : inertia(i)) * p[6 * i + k] + a * q[6 * i + k];
+    return dot(p, q);
   }
-  void precondition(const double *r, double *z)
+  double precondition(const double *r, double *z)
   {
-    for (int i = 0; i < c.n; i++)
-      block_product<6>(&factors[BLOCK<6> * i], r + 6 * i, z + 6 * i);
+    for (int i = 0; i < c.n; i++) block_product<6>(&factors[BLOCK<6> * i], r + 6 * i, z + 6 * i);
+    return dot(r, z);
   }
-  double dot(const double *x, const double *y)
+  double dot(const double *x, const double *y) const
   {
     double s = 0.0;
     for (std::size_t k = 0; k < size(); k++) s += x[k] * y[k];

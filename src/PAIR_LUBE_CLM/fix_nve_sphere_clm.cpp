@@ -203,7 +203,15 @@ template <int DOF> struct ImplicitStep {
   std::size_t size() const { return static_cast<std::size_t>(DOF) * fix->atom->nlocal; }
   static double inertia(double m, double radius) { return INERTIA * m * radius * radius; }
 
-  void apply(double *p, double *q)
+  // the sum over all ranks of this rank's part of a dot product
+  double global(double local) const
+  {
+    double all = 0.0;
+    MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, fix->world);
+    return all;
+  }
+
+  double apply(double *p, double *q)
   {
     Atom *atom = fix->atom;
     const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
@@ -221,6 +229,7 @@ template <int DOF> struct ImplicitStep {
     }
     const int *mask = atom->mask;
     const double *rmass = atom->rmass, *radius = atom->radius;
+    double pq = 0.0;
     for (int i = 0; i < nlocal; i++) {
       double *qi = q + DOF * i;
       const double *pi = p + DOF * i;
@@ -229,36 +238,30 @@ template <int DOF> struct ImplicitStep {
         continue;
       }
       const double m = rmass[i], spin = inertia(m, radius[i]);
-      for (int k = 0; k < DOF; k++) qi[k] = (k < 3 ? m : spin) * pi[k] + a * qi[k];
+      for (int k = 0; k < DOF; k++) {
+        qi[k] = (k < 3 ? m : spin) * pi[k] + a * qi[k];
+        pq += pi[k] * qi[k];
+      }
     }
+    return global(pq);
   }
 
-  void precondition(const double *r, double *z)
+  double precondition(const double *r, double *z)
   {
     const int *mask = fix->atom->mask;
     const double *blocks = fix->blocks.data();
+    double rz = 0.0;
     for (int i = 0; i < fix->atom->nlocal; i++) {
       double *zi = z + DOF * i;
-      if (mask[i] & fix->groupbit)
-        LubeCLM::block_product<DOF>(blocks + BLOCK<DOF> * i, r + DOF * i, zi);
-      else
+      const double *ri = r + DOF * i;
+      if (mask[i] & fix->groupbit) {
+        LubeCLM::block_product<DOF>(blocks + BLOCK<DOF> * i, ri, zi);
+        for (int k = 0; k < DOF; k++) rz += ri[k] * zi[k];
+      } else {
         for (int k = 0; k < DOF; k++) zi[k] = 0.0;
+      }
     }
-  }
-
-  double dot(const double *x, const double *y)
-  {
-    // four partial sums: a single one is a chain of dependent additions that does not
-    // vectorise (the order is fixed, so the result does not depend on the machine)
-    double part[4] = {0.0, 0.0, 0.0, 0.0};
-    const std::size_t n = size();
-    std::size_t k = 0;
-    for (; k + 4 <= n; k += 4)
-      for (int m = 0; m < 4; m++) part[m] += x[k + m] * y[k + m];
-    for (; k < n; k++) part[0] += x[k] * y[k];
-    double local = (part[0] + part[1]) + (part[2] + part[3]), all = 0.0;
-    MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, fix->world);
-    return all;
+    return global(rz);
   }
 };
 }    // namespace LAMMPS_NS

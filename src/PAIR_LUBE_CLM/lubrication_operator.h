@@ -241,9 +241,11 @@ template <int DOF> void block_product(const double a[BLOCK<DOF>], const double x
    Preconditioned conjugate gradients for A x = b, A symmetric positive
    definite. The Problem supplies
      size()                the number of unknowns here (x, b, r, z: that long)
-     apply(p, q)           q = A p (p and q may be longer: ghost parts)
-     precondition(r, z)    z = P^-1 r
-     dot(a, b)             the sum of a_k b_k over every unknown (all ranks)
+     apply(p, q)           q = A p, and returns p . q (p and q may be longer:
+                           ghost parts)
+     precondition(r, z)    z = P^-1 r, and returns r . z
+   each dot product the sum over every unknown (all ranks), taken in the
+   same pass as the vector (one pass over the data less per iteration).
    Converged when |r|_P < tol |b|_P, the norms of the preconditioner
    (|r|_P^2 = r . P^-1 r). x holds the start (warm) or is set to 0.
 ------------------------------------------------------------------------- */
@@ -265,25 +267,25 @@ SolveResult conjugate_gradient(Problem &problem, const std::vector<double> &b,
 {
   const std::size_t n = problem.size();
   double *r = w.r.data(), *z = w.z.data(), *p = w.p.data(), *q = w.q.data();
-  problem.precondition(b.data(), z);
-  const double bb = problem.dot(b.data(), z);
+  const double bb = problem.precondition(b.data(), z);
   if (!std::isfinite(bb)) return {0, NAN, false};
   if (bb == 0.0) {
     for (std::size_t k = 0; k < n; k++) x[k] = 0.0;
     return {0, 0.0, true};
   }
+  double rz = bb;
   if (warm) {
     for (std::size_t k = 0; k < n; k++) p[k] = x[k];
     problem.apply(p, q);
     for (std::size_t k = 0; k < n; k++) r[k] = b[k] - q[k];
-    problem.precondition(r, z);
+    rz = problem.precondition(r, z);
   } else {
     for (std::size_t k = 0; k < n; k++) {
       x[k] = 0.0;
       r[k] = b[k];
     }
   }
-  double rz = problem.dot(r, z), rz_old = 0.0;
+  double rz_old = 0.0;
   const double target = tol * tol * bb;
   int it = 0;
   while (rz > target) {
@@ -295,17 +297,15 @@ SolveResult conjugate_gradient(Problem &problem, const std::vector<double> &b,
       const double beta = rz / rz_old;
       for (std::size_t k = 0; k < n; k++) p[k] = z[k] + beta * p[k];
     }
-    problem.apply(p, q);
-    const double pq = problem.dot(p, q);
+    const double pq = problem.apply(p, q);
     if (!(pq > 0.0)) return {it, std::isfinite(pq) ? std::sqrt(rz / bb) : NAN, false};
     const double alpha = rz / pq;
     for (std::size_t k = 0; k < n; k++) {
       x[k] += alpha * p[k];
       r[k] -= alpha * q[k];
     }
-    problem.precondition(r, z);
     rz_old = rz;
-    rz = problem.dot(r, z);
+    rz = problem.precondition(r, z);
     it++;
   }
   return {it, std::sqrt(std::fmax(rz, 0.0) / bb), true};
