@@ -26,7 +26,8 @@ TOP = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import run_bench  # noqa: E402
 
-GDOT, DT = 0.05, 1.0e-4    # every example's St and default timestep (constraint2d: 2e-5)
+GDOT = 0.05               # every example's St
+DT_LARGE = 2.0e-4         # the default timestep of in.large (its length is counted in steps)
 
 # name: (folder, input, fixed variables, variable that sets the length, its two values,
 #        strain per unit of that variable)
@@ -37,7 +38,7 @@ EXAMPLES = {
     # the z-frozen window early, so that both lengths run all three stages
     "constraint2d": ("constraint2d", "in.constraint2d", {"t1": "0.005", "t2": "0.01"}, "strain",
                      (0.015, 0.035), 1.0),
-    "large": ("large", "in.large", {}, "steps", (100, 400), GDOT * DT),
+    "large": ("large", "in.large", {}, "steps", (100, 400), GDOT * DT_LARGE),
 }
 
 

@@ -43,7 +43,7 @@ MUTANTS=(
 # the tests in this order, fastest first; a mutant's run stops at the first test that fails
 # (the one reported as catching it; later tests may catch it too)
 TESTS=(kernels pair_resistance lubrication_operator stress_split two_sphere stock_reference
-       computes errors parameter_file implicit_step invariants stress_control decomposition
+       computes errors parameter_file implicit_step implicit_step_physics invariants stress_control decomposition
        nonaffine vcorr sheared_rotation)
 
 # their programs (and the plugin they load): only these are built in the scratch folder

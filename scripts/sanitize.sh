@@ -36,5 +36,6 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 # the python analysis tests run no compiled code of ours; the long run is the example's model
 # again, at length (lmp without the preload); the workflow tests are the studies' plumbing
-# (Snakemake, Slurm), run once in build/
-ctest --test-dir build-asan --output-on-failure -E '^(analysis_|long_run_short|install_layout|packaging_|workflow_)'
+# (Snakemake, Slurm), run once in build/; implicit_step_physics is the implicit step's long
+# physics runs (about 400 s here under the sanitizers), whose code implicit_step runs too
+ctest --test-dir build-asan --output-on-failure -E '^(analysis_|long_run_short|install_layout|packaging_|workflow_|implicit_step_physics)'

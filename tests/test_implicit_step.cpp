@@ -218,7 +218,7 @@ const std::string SHEAR = shear_with("nve/sphere/clm");
 // step: sum m v_y and sum m v_z stay at round-off (the test asks 1e-10 of N m gdot d; the
 // scheme it replaced drifted to 5e-2 of it), and sum m (v_x + gdot L_y iy) - the x momentum
 // with the Lees-Edwards shift of each crossing of the y face undone - stays at its start.
-TEST(ImplicitStep, LinearMomentumOfAShearedFrictionalPacking)
+TEST(ImplicitStepPhysics, LinearMomentumOfAShearedFrictionalPacking)
 {
   for (const std::string part : {"normal", "full"}) {
     const std::string file = "implicit_step_momentum_" + part + ".dat";
@@ -308,7 +308,7 @@ ClusterRun cluster_run(const std::string &law, double fcl, const std::string &in
   return out;
 }
 
-TEST(ImplicitStep, AngularMomentumOfAnIsolatedCluster)
+TEST(ImplicitStepPhysics, AngularMomentumOfAnIsolatedCluster)
 {
   if (!is_rank0()) return;
   // the explicit squeeze limit of two small spheres: m_red / X(h_min) = 1.1e-4; the contact
@@ -372,7 +372,7 @@ WindowAverages window_average(const std::string &integrator, double dt)
   return out;
 }
 
-TEST(ImplicitStep, ConvergesToTheExplicitStepBelowItsLimit)
+TEST(ImplicitStepPhysics, ConvergesToTheExplicitStepBelowItsLimit)
 {
   {
     LammpsSession lmp;

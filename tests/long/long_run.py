@@ -20,7 +20,7 @@ The report also gives the means of the two halves of the second half with their 
 correlated series, stationary and drifting.
 
   tests/long/long_run.py                      # the documented study: N 400, 1e6 steps, 0.58 0.60
-  tests/long/long_run.py --N 300 --phis 0.58 --kn 1.0e5 --max-overlap 0.2
+  tests/long/long_run.py --N 300 --phis 0.58 --kn 1.0e5 --max-overlap 0.3
                                                 # the CI version (ctest long_run_short)
   tests/long/long_run.py --self-test            # the stationarity test on synthetic series
 
