@@ -51,8 +51,9 @@ DT_C2D = 2e-5    # ../constraint2d/in.constraint2d: explicit (fix setforce), at 
 
 # the three regimes of the seed: the set of PARAMS and its timestep (the swept rates are
 # in the study's config: rates: {a: [...], b: [...], c: [...]})
-# (a) at 2e-4: fix nve/sphere/clm takes the squeeze resistance implicitly and the contact
-# spring (kn 1e5) allows it (bench/timestep_scan.py: both limits unchanged from explicit 2e-5)
+# (a) at 2e-4: fix nve/sphere/clm takes the lubrication implicitly and the contact spring
+# (kn 1e5) allows it (bench/timestep_scan.py: the frictionless limit as explicit 1e-5-5e-5,
+# the frictional one within its errors; README, "Timestep")
 REGIMES = {
     "a": dict(set="viscous", dt=2e-4),        # gdot/gdot_0 0.01-1 through F_CL, St 0.05
     "b": dict(set="onset_st1", dt=1e-4),      # St 0.1-10
