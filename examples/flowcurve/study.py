@@ -60,6 +60,7 @@ REGIMES = {
     "c": dict(set="onset_st300", dt=3e-7),    # St 30-1000
 }
 IMPLICIT = "nve/sphere/clm"    # in.flowcurve's integrator
+INERTIAL = ("b", "c")          # the regimes whose frictional branch is inertial (eta_r ~ gdot)
 
 # the stresses the hard-particle rule expects: the committed studies made with the sets' kn
 # (hard_particle: false), the fit study first where both have a point
@@ -81,9 +82,28 @@ def study_of(config):
                 hard_particle=bool(config.get("hard_particle", True)),
                 integrate=str(config.get("integrate", IMPLICIT)),
                 only=list(config.get("only", ["a", "b", "c", "hmax", "constraint2d"])),
+                validation=validation_of(config.get("validation") or {}),
                 constraint2d=dict(t1=float(c2d.get("t1", 1.0)), t2=float(c2d.get("t2", 2.0)),
                                   strain=float(c2d.get("strain", 3.0)),
                                   nout=int(c2d.get("nout", 5000))))
+
+
+# The knobs of the validation study (config validation:, doc/validation.rst): each is varied
+# alone around the defaults of regime (a), the default value first. dt and kn are factors of
+# the point's own (the hard-particle rule's) step and stiffness; explicit is fix nve/sphere at
+# the step given (below its squeeze limit 5.5e-5, or refused), the smaller of it and the point's.
+KNOBS = ("dt", "explicit", "kn", "N", "hmax", "hmin", "St")
+KNOB_DEFAULTS = dict(dt=1.0, kn=1.0, hmax=0.05, hmin=0.001, St=GDOT_A)    # N: the study's
+
+
+def validation_of(v):
+    """The validation block of a config: phis, rates (gdot/gdot_0) and the values of each knob
+    beyond its default; N above one_seed_above runs the first seed only."""
+    fl = lambda xs: [float(x) for x in xs]    # noqa: E731 (YAML reads 1e-4 as a string)
+    return dict(phis=[float(x) for x in v.get("phis", [])],
+                rates=[float(x) for x in v.get("rates", [])],
+                knobs={k: fl(v.get(k, [])) for k in KNOBS},
+                one_seed_above=int(v.get("one_seed_above", 0)))
 
 
 def read_sets(path=PARAMS):
@@ -127,45 +147,93 @@ def measured_stresses(paths=STRESS_TABLES):
 def expected_stress(regime, phi, rate, hmax=0.05, paths=STRESS_TABLES):
     """The shear stress sigma_xy a flow point is expected to reach: ln sigma_xy of the measured
     points of its regime (and h_max, else 0.05) interpolated linearly in ln(gdot/gdot_0) along
-    each measured phi, then linearly in phi; beyond the measured phi or rates, the nearest."""
+    each measured phi, then linearly in phi; beyond the measured phi or rates, the nearest.
+    In the inertial regimes (b) and (c) never below the inertial bound: sigma_xy grows as
+    gdot^2 (eta_r ~ gdot, Bagnold's frictional inertial branch) from every measured point at a
+    lower rate, so that a stress the committed (soft) runs lost to their overlaps, or a rate
+    past their last, still gets a hard enough kn."""
     table = measured_stresses(paths)
     by_phi = table.get((regime, hmax)) or table[(regime, 0.05)]
     at_rate = [(q, interpolate(math.log(rate), [(math.log(g), math.log(s)) for g, s in rates.items()]))
                for q, rates in by_phi.items()]
+    if regime in INERTIAL:
+        at_rate = [(q, max([ln_s] + [math.log(s) + 2.0 * math.log(rate / g)
+                                     for g, s in by_phi[q].items() if g <= rate]))
+                   for q, ln_s in at_rate]
     return math.exp(interpolate(phi, at_rate))
 
 
-def flow_point(regime, phi, rate, seed, study, sets, hmax=0.05):
+def flow_point(regime, phi, rate, seed, study, sets, hmax=0.05, knob=None):
+    """One flow point; knob = (name, value) of the validation study changes one setting (name
+    and CSV columns knob, knob_value say which)."""
     r = REGIMES[regime]
+    name_k, value = knob or (None, None)
     kn_set, fcl_set = sets[r["set"]][0], sets[r["set"]][3]
     gdot0 = fcl_set / (1.5 * math.pi * ETA_F)
+    N = int(value) if name_k == "N" else study["N"]
+    hmax = value if name_k == "hmax" else hmax
+    hmin = value if name_k == "hmin" else KNOB_DEFAULTS["hmin"]
     if regime == "a":
-        gdot, fcl = GDOT_A, 1.5 * math.pi * ETA_F * GDOT_A / rate
+        gdot = value if name_k == "St" else GDOT_A
+        fcl = 1.5 * math.pi * ETA_F * gdot / rate
     else:
         gdot, fcl = rate * gdot0, -1.0
+    suffix = "" if knob is None else "_" + name_k + fmt(value) + ("x" if name_k in ("dt", "kn") else "")
     name = f"{regime}_phi{fmt(phi)}_rate{fmt(rate)}" + (f"_hmax{fmt(hmax)}" if hmax != 0.05 else "") \
-        + f"_seed{seed}"
-    kn, dt = kn_set, r["dt"]
+        + ("" if name_k == "hmax" else suffix) + f"_seed{seed}"
+    kn, dt, integrate = kn_set, r["dt"], study["integrate"]
     if study["hard_particle"]:
-        kn = run_rules.hard_particle_kn(expected_stress(regime, phi, rate, hmax), kn_set)
+        # a validation point keeps the kn and step of its default point (one knob at a time),
+        # but at another St the hardness kn/(sigma_xy d) of its default: sigma_xy ~ gdot there
+        sigma = expected_stress(regime, phi, rate, 0.05 if knob else hmax)
+        kn = run_rules.hard_particle_kn(sigma * (gdot / GDOT_A if name_k == "St" else 1.0), kn_set)
         dt = run_rules.hard_particle_step(r["dt"], kn)
-    run_rules.refuse_unstable_explicit(name, study["integrate"], dt, ETA_F)
+    if name_k == "kn":
+        kn = run_rules.round_significant(kn * value)
+        dt = run_rules.hard_particle_step(r["dt"], kn)
+    elif name_k == "explicit":
+        integrate, dt = "nve/sphere", min(dt, value)
+    elif name_k == "dt":
+        dt = dt * value
+    run_rules.refuse_unstable_explicit(name, integrate, dt, ETA_F)
     steps = round(study["strain"] / (gdot * dt))
     nout = max(10, 10 * round(0.01 / (gdot * dt) / 10))    # a line every strain ~0.01
-    var = dict(set=r["set"], gdot=fmt(gdot), fcl=repr(fcl), phi=fmt(phi), N=study["N"],
+    var = dict(set=r["set"], gdot=fmt(gdot), fcl=repr(fcl), phi=fmt(phi), N=N,
                seed=seed, strain=study["strain"], dt=dt, nout=nout, hmax=hmax,
                vcorr=1 if hmax == 0.05 else 0)    # c(r)'s ghost cut-off is set for the skin 0.1
+    if hmin != KNOB_DEFAULTS["hmin"]:
+        var["hmin"] = fmt(hmin)
     if kn != kn_set:
         var["kn"] = fmt(kn)
-    if study["integrate"] != IMPLICIT:
-        var["integrate"] = study["integrate"]
+    if integrate != IMPLICIT:
+        var["integrate"] = integrate
     if study.get("force_pdf") and regime == "a":
         # the contact forces of the steady state, every strain 0.25 after the discarded start
         var.update(fdump=round(0.25 / (gdot * dt)), fdelay=round(study["discard"] / (gdot * dt)))
-    return dict(name=name, kind="flow", regime=regime, set=r["set"], phi=phi, rate=rate,
-                St=gdot / ETA_F, hmax=hmax, seed=seed, N=study["N"], strain=study["strain"],
-                discard=study["discard"], steps=steps, kn=kn, dt=dt, integrate=study["integrate"],
-                input="flowcurve/in.flowcurve", var=var)
+    p = dict(name=name, kind="flow", regime=regime, set=r["set"], phi=phi, rate=rate,
+             St=gdot / ETA_F, hmax=hmax, seed=seed, N=N, strain=study["strain"],
+             discard=study["discard"], steps=steps, kn=kn, dt=dt, integrate=integrate,
+             input="flowcurve/in.flowcurve", var=var)
+    if knob is not None:
+        p.update(knob=name_k, knob_value=value)
+    return p
+
+
+def validation_points(study, sets):
+    """The validation study: at each (phi, gdot/gdot_0) of config validation, the defaults
+    (knob "default") and every knob value beyond them, each with the study's seeds (the first
+    only for N above one_seed_above). The default points run first, then the knobs in order."""
+    v = study["validation"]
+    states = [(phi, rate) for phi in v["phis"] for rate in v["rates"]]
+    pts = [dict(flow_point("a", phi, rate, seed, study, sets), knob="default", knob_value=0.0)
+           for phi, rate in states for seed in study["seeds"]]
+    for k in KNOBS:
+        for value in v["knobs"][k]:
+            seeds = study["seeds"][:1] if k == "N" and v["one_seed_above"] and \
+                value > v["one_seed_above"] else study["seeds"]
+            pts += [flow_point("a", phi, rate, seed, study, sets, knob=(k, value))
+                    for phi, rate in states for seed in seeds]
+    return pts
 
 
 def points_of(study, sets=None):
@@ -199,6 +267,8 @@ def points_of(study, sets=None):
                 for seed in study["seeds"]]
         pts += [flow_point("a", phi, rate, seed, study, sets)
                 for phi in study["phis"]["a"] for rate in rates[1:-1] for seed in study["seeds"]]
+    if "validation" in only:
+        pts += validation_points(study, sets)
     if "hmax" in only and study["rates"]["a"]:
         rates = study["rates"]["a"]
         pts += [flow_point("a", 0.55, rate, seed, study, sets, hmax=h)
@@ -235,7 +305,8 @@ def rows_of(summaries):
     groups = {}
     for item in summaries:
         p = item["point"]
-        key = (p["regime"], p["phi"], p["rate"], p["hmax"])
+        key = (p["regime"], p["phi"], p["rate"], p["hmax"], p.get("knob", ""),
+               str(p.get("knob_value", "")))
         s = dict.fromkeys(summarize.SERIES + ["D_x", "xi"], (math.nan, math.nan))
         s.update({k: tuple(v) for k, v in item["summary"].items()})
         groups.setdefault(key, []).append((p, s, item["wall_seconds"], item.get("sample_stride", math.nan)))
@@ -247,6 +318,8 @@ def rows_of(summaries):
         row = dict(regime=p["regime"], set=p["set"], phi=p["phi"], gdot_over_gdot0=p["rate"],
                    St=p["St"], hmax=p["hmax"], N=p["N"], seeds=len(items), strain=p["strain"],
                    discard=p["discard"])
+        if "knob" in p:
+            row.update(knob=p["knob"], knob_value=p["knob_value"])
         for c in columns:
             means = [s[c][0] for _, s, _, _ in items]
             ses = [s[c][1] for _, s, _, _ in items]
@@ -280,7 +353,7 @@ def read_csv(path):
     and an empty cell (pdf_* outside regime (a)) is NaN."""
     with open(path) as f:
         rows = list(csv.DictReader(f))
-    return [{k: (v if k in ("regime", "set") else float(v) if v != "" else math.nan)
+    return [{k: (v if k in ("regime", "set", "knob") else float(v) if v != "" else math.nan)
              for k, v in r.items()} for r in rows]
 
 

@@ -101,6 +101,11 @@ def _significant(x, up):
     return float(f"{math.ceil(q - 1e-9) if up else math.floor(q + 1e-9)}e{exponent}")
 
 
+def round_significant(x):
+    """x rounded to 2 significant digits (the validation study's kn factors)."""
+    return float(f"{x:.2g}")
+
+
 def hard_particle_kn(sigma_xy, kn_set, d=1.0):
     """kn (kt = 2/7 kn) that keeps the largest overlap near HARD_OVERLAP d_ij at the expected
     shear stress: c sigma_xy d / HARD_OVERLAP rounded up to 2 significant digits, never softer

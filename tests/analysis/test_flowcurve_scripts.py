@@ -241,10 +241,17 @@ def test_flow_points_follow_the_rule():
     assert (low["kn"], low["dt"], "kn" in low["var"]) == (1e5, 2e-4, False), low
     soft = study.points_of(study.study_of(dict(config, hard_particle=False)))
     assert all((p["kn"], p["dt"], "kn" in p["var"]) == (1e5, 2e-4, False) for p in soft), soft
-    # regime (b) at phi 0.57, rate 1: sigma_xy = 10 x eta_r; kn from it, never below the set's 1e6
+    # regime (b) at phi 0.57, rate 1: the inertial bound from rate 0.03 (sigma_xy 1082, grown as
+    # gdot^2 to 1.2e6) is above the soft run's 6323 there; kn 2e4 x 1.2e6 in 2 digits
     b = study.points_of(study.study_of(dict(config, rates=dict(b=[1.0]), phis=dict(b=[0.57]), only=["b"])))
-    expected_kn = math.ceil(2e4 * fit_stress("b", 0.57, 1.0) / 1e7 - 1e-9) * 1e7    # 2 digits, e8
-    assert b[0]["kn"] == expected_kn and b[0]["kn"] > 1e6, (b[0]["kn"], expected_kn)
+    bound = fit_stress("b", 0.57, 0.03) / 0.03 ** 2
+    assert abs(study.expected_stress("b", 0.57, 1.0) - bound) < 1e-6 * bound and bound > 100 * fit_stress("b", 0.57, 1.0)
+    expected_kn = math.ceil(2e4 * bound / 1e9 - 1e-9) * 1e9    # 2 digits, e10
+    assert b[0]["kn"] == expected_kn == 2.5e10, (b[0]["kn"], expected_kn)
+    # past the last measured rate: the bound from the last (rate 1e-4 -> 1e-3: x 100)
+    assert abs(study.expected_stress("c", 0.57, 1e-3) - 100 * fit_stress("c", 0.57, 1e-4)) < 1e-3
+    # regime (a) has no such bound: held at the last rate
+    assert abs(study.expected_stress("a", 0.57, 3.0) - fit_stress("a", 0.57, 1.0)) < 1e-9
 
 
 def test_explicit_past_the_limit_is_refused():
@@ -269,6 +276,69 @@ def test_explicit_past_the_limit_is_refused():
         pass
     else:
         raise AssertionError("lfdem_comparison accepted an explicit run at dt 1e-4")
+
+
+def test_validation_points():
+    """config/validation.yaml: each knob alone around the default points, which follow the rule
+    (phi 0.57, rate 1: kn 3.3e6, dt 5.6e-5); dt and kn factors of the default's, explicit at 5e-5
+    (refused past the limit), N 4000 with one packing, h_min through the input's variable, St
+    with the default's hardness kn/(sigma_xy d) (0.005: 1/10 of the stress, kn 3.3e5)."""
+    import yaml
+    with open(os.path.join(FLOWCURVE, "config", "validation.yaml")) as f:
+        config = yaml.safe_load(f)
+    pts = study.points_of(study.study_of(config))
+    at = {(p["knob"], p["knob_value"]): p for p in pts
+          if p["phi"] == 0.57 and p["rate"] == 1.0 and p["seed"] == 1}
+    base = at[("default", 0.0)]
+    assert (base["kn"], base["dt"], base["N"], base["name"]) == (3.3e6, 5.6e-5, 1000, "a_phi0.57_rate1_seed1")
+    assert at[("dt", 0.25)]["dt"] == 0.25 * 5.6e-5 and at[("dt", 0.25)]["kn"] == 3.3e6
+    ex = at[("explicit", 5e-5)]
+    assert (ex["var"]["integrate"], ex["dt"], ex["kn"]) == ("nve/sphere", 5e-5, 3.3e6), ex
+    assert at[("kn", 3.16)]["kn"] == 1e7 and at[("kn", 3.16)]["dt"] == 3.2e-5    # 0.2 sqrt((pi/12)/1e7)
+    assert at[("kn", 0.316)]["kn"] == 1e6 and at[("kn", 0.316)]["dt"] == 1e-4
+    for knob, value in (("N", 4000.0), ("hmax", 0.5), ("hmin", 1e-4)):    # kn and dt of the default
+        assert (at[(knob, value)]["kn"], at[(knob, value)]["dt"]) == (3.3e6, 5.6e-5), at[(knob, value)]
+    assert at[("hmin", 1e-4)]["var"]["hmin"] == "0.0001" and "hmin" not in base["var"]
+    assert at[("hmax", 0.5)]["var"]["hmax"] == 0.5 and at[("N", 4000.0)]["var"]["N"] == 4000
+    st = at[("St", 0.005)]
+    assert (st["var"]["gdot"], st["kn"], st["dt"]) == ("0.005", 3.3e5, 1.7e-4), st
+    assert abs(float(st["var"]["fcl"]) - 1.5 * math.pi * 0.005) < 1e-12    # gdot/gdot_0 held at 1
+    seeds = lambda k, v: sorted(p["seed"] for p in pts if (p["knob"], p["knob_value"]) == (k, v))  # noqa: E731
+    assert seeds("N", 4000.0) == [1] * 4 and seeds("N", 2000.0) == [1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3]
+    assert len({p["name"] for p in pts}) == len(pts) == 172, len(pts)
+    bad = dict(config, validation=dict(config["validation"], explicit=[1e-4]))
+    try:
+        study.points_of(study.study_of(bad))
+    except ValueError as e:
+        assert "explicit0.0001_seed1" in str(e), e
+    else:
+        raise AssertionError("an explicit validation point past the limit was accepted")
+
+
+def test_validation_report(folder):
+    """The report's verdicts from a CSV worked out by hand: the default eta_r 10 +- 0.1 and
+    the quarter step 10.5 +- 0.1 are +5.0 +- 1.5 % (changed); kn x3.16 at 10.1 +- 0.1 is +1.0
+    +- 1.4 % (unchanged); the tables hold every row, the figures exist."""
+    import validation_report
+    common = dict(regime="a", set="viscous", phi=0.55, gdot_over_gdot0=1.0, St=0.05, hmax=0.05,
+                  N=1000, seeds=3, strain=5, discard=1, max_overlap=0.01, kn=3.7e5, dt=1.6e-4,
+                  core_hours_per_strain=0.01)
+    parts = dict(eta_fluid=4.0, eta_fluid_se=0.1, eta_contact=6.0, eta_contact_se=0.1, Z_fl=1.0,
+                 Z_fl_se=0.0, Z_fr=1.0, Z_fr_se=0.0, f=0.9, f_se=0.01)
+    rows = [dict(common, **parts, knob=k, knob_value=v, eta_r=eta, eta_r_se=0.1)
+            for k, v, eta in (("default", 0.0, 10.0), ("dt", 0.25, 10.5), ("dt", 0.5, 10.2),
+                              ("kn", 3.16, 10.1))]
+    path = os.path.join(folder, "results_v.csv")
+    study.write_csv(rows, path)
+    rst = os.path.join(folder, "validation.rst")
+    validation_report.report(path, os.path.join(folder, "fig"), rst)
+    with open(rst) as f:
+        text = f.read()
+    assert "(1 -> 0.25, 3 and 3 packings): eta_r +5.0 +- 1.5 % (changed), Z +0.0 +- 0.0 % (unchanged)" in text, text
+    assert "(1 -> 3.16, 3 and 3 packings): eta_r +1.0 +- 1.4 % (unchanged)" in text, text
+    assert "0.55 1           0.25" in text and "1 (default)" in text, text
+    for k in ("dt", "kn"):
+        assert os.path.getsize(os.path.join(folder, "fig", f"validation_{k}.png")) > 0
 
 
 def test_flagged_points_in_the_figures(folder):
@@ -299,13 +369,16 @@ def main():
     test_expected_stress()
     test_flow_points_follow_the_rule()
     test_explicit_past_the_limit_is_refused()
+    test_validation_points()
+    with tempfile.TemporaryDirectory() as d:
+        test_validation_report(d)
     with tempfile.TemporaryDirectory() as d:
         test_flagged_points_in_the_figures(d)
     with tempfile.TemporaryDirectory() as d:
         test_resume(d)
     print("flow-curve scripts: block averages, summary and its stride, CSV columns, the squeeze "
-          "limit against LAMMPS, the hard-particle rule and its flag, the explicit refusal and "
-          "workflow resume OK")
+          "limit against LAMMPS, the hard-particle rule and its flag, the explicit refusal, the "
+          "validation study's points and report, and workflow resume OK")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,8 @@
 # A CI-size study (tests/workflow): five tiny points through every rule, seconds each.
 # N = 300, strain 0.04 (averages over 0.02-0.04); regimes (a) at its two limits, (b) and (c)
 # at one rate each, and the 2D constraint at the short setting of its reference log. The
-# hard-particle rule is on (the default): (b) at rate 1 runs at kn 1.5e7, dt 2.6e-5.
+# hard-particle rule is on (the default): (b) at rate 1 runs at kn 1.8e8, dt 7.6e-6 (the
+# inertial bound from its rate 0.01).
 study: ci
 N: 300
 strain: 0.04

@@ -1,0 +1,235 @@
+#!/usr/bin/env python3
+# lubricate/clm — a LAMMPS plugin for dense non-Brownian suspensions.
+# SPDX-License-Identifier: GPL-2.0-only
+"""The validation report: doc/validation.rst and its figures, from the CSV of the validation
+study (config/validation.yaml, made by `make_study.sh validation`).
+
+For every knob of the study (study.KNOBS) and every state (phi, gdot/gdot_0) it tabulates eta_r
+with its fluid and contact parts, Z, f and the largest overlap against the knob's values, the
+others at their defaults, and gives a verdict: the change of eta_r (and Z) from the default to
+the knob's most resolved value (the smallest step, the stiffest kn, the largest N, h_max, the
+smallest h_min, St), in per cent of the default, with its standard error (the two points' errors
+combined). The verdict reads "unchanged" where the change is within twice its error.
+
+    validation_report.py --csv results_validation.csv [--provenance FILE]
+                         [--rst ../../doc/validation.rst] [--figures figures_validation]
+"""
+
+import argparse
+import math
+import os
+import sys
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # noqa: E402
+    import matplotlib.ticker  # noqa: E402
+except ModuleNotFoundError as missing:    # Debian: python3-matplotlib
+    sys.exit(f"{os.path.basename(sys.argv[0])}: needs the Python module '{missing.name}' "
+             "(Debian: apt-get install python3-numpy python3-scipy python3-matplotlib, "
+             "or scripts/install-deps.sh)")
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, HERE)
+import study  # noqa: E402
+
+# the knob's value at the defaults, its axis label, and which end is the most resolved
+LABEL = dict(dt="time step / the point's step", explicit="fix nve/sphere, dt",
+             kn="kn / the hard-particle rule's kn", N="N", hmax="h_max / d_ij",
+             hmin="h_min / d_ij", St="St")
+RESOLVED = dict(dt=min, explicit=min, kn=max, N=max, hmax=max, hmin=min, St=min)
+LOG_AXIS = {"dt", "kn", "N", "hmax", "hmin", "St"}
+COLUMNS = [("eta_r", "eta_r"), ("eta_fluid", "fluid"), ("eta_contact", "contact"),
+           ("Z", "Z"), ("f", "f")]
+
+
+def z_total(r):
+    """Z = Z_fl + Z_fr (contacts per particle), its error from both."""
+    return r["Z_fl"] + r["Z_fr"], math.hypot(r["Z_fl_se"], r["Z_fr_se"])
+
+
+def value_of(r, col):
+    if col == "Z":
+        return z_total(r)
+    return r[col], r[col + "_se"]
+
+
+def default_value(knob, r):
+    """The knob's value at a default point (N: the study's)."""
+    return r["N"] if knob == "N" else study.KNOB_DEFAULTS.get(knob, math.nan)
+
+
+def series(rows, knob, phi, rate):
+    """[(value, row)] of one state along one knob, the default point included, sorted."""
+    same = [r for r in rows if abs(r["phi"] - phi) < 1e-9 and abs(r["gdot_over_gdot0"] - rate) < 1e-9]
+    out = [(r["knob_value"], r) for r in same if r["knob"] == knob]
+    if knob != "explicit":
+        out += [(default_value(knob, r), r) for r in same if r["knob"] == "default"]
+    return sorted(out, key=lambda t: t[0])
+
+
+def change(a, b, col):
+    """(b - a)/a in per cent and its error, a and b rows."""
+    (va, ea), (vb, eb) = value_of(a, col), value_of(b, col)
+    if not va:
+        return math.nan, math.nan
+    rel = 100.0 * (vb - va) / va
+    err = 100.0 * math.hypot(eb / va, vb * ea / va ** 2)
+    return rel, err
+
+
+def verdict_of(rel, err):
+    if math.isnan(rel):
+        return "not measured"
+    word = "unchanged" if abs(rel) <= 2.0 * err else "changed"
+    return f"{rel:+.1f} +- {err:.1f} % ({word})"
+
+
+def fmt_value(knob, v):
+    return f"{int(v)}" if knob == "N" else f"{v:g}"
+
+
+def fmt_pm(v, e):
+    if math.isnan(v):
+        return "--"
+    digits = max(0, min(4, 1 - int(math.floor(math.log10(e)))) if e > 0 else 3)
+    return f"{v:.{digits}f} +- {e:.{digits}f}"
+
+
+def rst_table(header, rows):
+    widths = [max(len(str(x)) for x in col) for col in zip(header, *rows)]
+    line = " ".join("=" * w for w in widths)
+    fmt_row = lambda r: " ".join(str(x).ljust(w) for x, w in zip(r, widths))    # noqa: E731
+    return "\n".join([line, fmt_row(header), line] + [fmt_row(r) for r in rows] + [line])
+
+
+def knob_section(knob, rows, states, figdir_rel):
+    """The rst of one knob: its table, its verdicts and its figure."""
+    table, verdicts = [], []
+    for phi, rate in states:
+        s = series(rows, knob, phi, rate)
+        if not s:
+            continue
+        for v, r in s:
+            table.append([f"{phi:g}", f"{rate:g}", fmt_value(knob, v) + (" (default)" if r["knob"] == "default" else ""),
+                          f"{int(r['seeds'])}"] + [fmt_pm(*value_of(r, c)) for c, _ in COLUMNS]
+                         + [f"{100 * r['max_overlap']:.2f}", f"{r['kn']:.2g}", f"{r['dt']:.2g}"])
+        ref = [r for v, r in s if r["knob"] == "default"]
+        ref = ref[0] if ref else None
+        if knob == "explicit":
+            ref = next((r for r in rows if r["knob"] == "default" and abs(r["phi"] - phi) < 1e-9
+                        and abs(r["gdot_over_gdot0"] - rate) < 1e-9), None)
+        ends = [t for t in s if t[1] is not ref]
+        if ref is None or not ends:
+            verdicts.append(f"* phi {phi:g}, gdot/gdot_0 {rate:g}: not measured")
+            continue
+        v_end, end = RESOLVED[knob](ends, key=lambda t: t[0])
+        what = "fix nve/sphere/clm -> fix nve/sphere at dt " + fmt_value(knob, v_end) \
+            if knob == "explicit" else f"{fmt_value(knob, default_value(knob, ref))} -> {fmt_value(knob, v_end)}"
+        packings = f"{int(ref['seeds'])} and {int(end['seeds'])} packings"
+        verdicts.append(f"* phi {phi:g}, gdot/gdot_0 {rate:g} ({what}, {packings}): eta_r "
+                        f"{verdict_of(*change(ref, end, 'eta_r'))}, Z {verdict_of(*change(ref, end, 'Z'))}")
+    header = ["phi", "gdot/gdot_0", knob, "packings", "eta_r", "fluid", "contact", "Z", "f",
+              "max overlap %", "kn", "dt"]
+    figure = [] if knob == "explicit" else [   # the explicit points are in the dt figure
+        f".. image:: {figdir_rel}/validation_{knob}.png",
+        f"   :alt: eta_r, Z and the largest overlap against {knob}", ""]
+    return "\n".join([f"Knob: {LABEL[knob]}", "-" * len(f"Knob: {LABEL[knob]}"), "",
+                      *verdicts, "", rst_table(header, table), "", *figure])
+
+
+def knob_figure(knob, rows, states, path):
+    """eta_r / eta_r(default), Z and the largest overlap against one knob, a line per state; the
+    dt figure also marks fix nve/sphere (hollow) at its step / the point's step."""
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.6))
+    for n, (phi, rate) in enumerate(states):
+        s = series(rows, knob, phi, rate)
+        ref = next((r for _, r in s if r["knob"] == "default"), None)
+        if ref is None:
+            continue
+        colour = f"C{n}"
+        marks = [(s, "o", "full", f"phi {phi:g}, {rate:g}")]
+        if knob == "dt":
+            explicit = [(r["dt"] / ref["dt"], r) for _, r in series(rows, "explicit", phi, rate)]
+            marks.append((explicit, "s", "none", None))
+        for points, marker, fill, label in marks:
+            if not points:
+                continue
+            x = [v for v, _ in points]
+            style = dict(marker=marker, fillstyle=fill, color=colour, capsize=3,
+                         linestyle="-" if fill == "full" else "none")
+            axes[0].errorbar(x, [r["eta_r"] / ref["eta_r"] for _, r in points],
+                             yerr=[r["eta_r_se"] / ref["eta_r"] for _, r in points], label=label, **style)
+            axes[1].errorbar(x, [z_total(r)[0] for _, r in points],
+                             yerr=[z_total(r)[1] for _, r in points], **style)
+            style.pop("capsize")
+            axes[2].plot(x, [100 * r["max_overlap"] for _, r in points], **style)
+    for ax, name in zip(axes, ["$\\eta_r$ / $\\eta_r$(default)", "Z", "largest overlap (% $d_{ij}$)"]):
+        ax.set_xlabel(LABEL[knob])
+        ax.set_ylabel(name)
+        if knob in LOG_AXIS:
+            ax.set_xscale("log")
+            ax.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+            ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+    axes[0].legend(fontsize=7, title="phi, $\\dot\\gamma/\\dot\\gamma_0$", title_fontsize=7)
+    if knob == "dt":
+        axes[0].set_title("hollow squares: fix nve/sphere", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def core_hours(rows):
+    return sum(r["core_hours_per_strain"] * r["strain"] * r["seeds"] for r in rows)
+
+
+def report(csv_path, figdir, rst_path, provenance=None):
+    rows = study.read_csv(csv_path)
+    rows = [r for r in rows if r.get("knob", "") not in ("", None)]
+    states = sorted({(r["phi"], r["gdot_over_gdot0"]) for r in rows})
+    os.makedirs(figdir, exist_ok=True)
+    figdir_rel = os.path.relpath(figdir, os.path.dirname(os.path.abspath(rst_path)))
+    knobs = [k for k in study.KNOBS if any(r["knob"] == k for r in rows)]
+    for k in knobs:
+        if k != "explicit":
+            knob_figure(k, rows, states, os.path.join(figdir, f"validation_{k}.png"))
+    defaults = [r for r in rows if r["knob"] == "default"]
+    d = defaults[0] if defaults else rows[0]
+    seeds = sorted({int(r["seeds"]) for r in defaults}) or [0]
+    name = os.path.basename(csv_path)[len("results_"):-len(".csv")]
+    title = "Validation: convergence in every knob"
+    lines = [".. Made by examples/flowcurve/make_study.sh validation (validation_report.py): do not edit.", "",
+             title, "=" * len(title), "",
+             f"Study: ``examples/flowcurve/config/{name}.yaml``, {len(rows)} rows, "
+             f"{core_hours(rows):.1f} core-hours in the points" +
+             (f" (provenance: ``{os.path.relpath(provenance, REPO)}``)." if provenance else "."), "",
+             "Regime (a) (set ``viscous``: F_CL varied at St 0.05) with hard particles (the "
+             f"hard-particle rule's kn and step), fix nve/sphere/clm, N {int(d['N'])}, strain "
+             f"{d['strain']:g} averaged over {d['discard']:g}-{d['strain']:g} at an odd stride, "
+             f"{'/'.join(str(x) for x in seeds)} packings at the defaults (errors: the spread over "
+             "the packings / sqrt(n) for 3 or more, else the block errors). Each knob is varied "
+             "alone; its verdict is the change from the default to the knob's most resolved value, "
+             "in per cent of the default, and reads unchanged where it is within twice its error.",
+             ""]
+    for k in knobs:
+        lines.append(knob_section(k, rows, states, figdir_rel))
+    with open(rst_path, "w") as f:
+        f.write("\n".join(lines))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--csv", default=os.path.join(HERE, "results_validation.csv"))
+    ap.add_argument("--provenance", help="the study's provenance file, named in the header")
+    ap.add_argument("--rst", default=os.path.join(REPO, "doc", "validation.rst"))
+    ap.add_argument("--figures", default=os.path.join(HERE, "figures_validation"))
+    args = ap.parse_args()
+    report(args.csv, args.figures, args.rst, args.provenance)
+
+
+if __name__ == "__main__":
+    main()
