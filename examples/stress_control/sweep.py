@@ -24,7 +24,8 @@ Config keys beyond the points: kn (contact stiffness, default 1e4), dt (default 
 rate0 (default 0.05), integrate (default nve/sphere/clm; nve/sphere past the squeeze limit is
 refused), min_strain (> 0: every run shears this far in real strain, `strain` then caps its
 steps), gain, average (the stress controller's k and gamma_a, defaults 20 and 0.0125) and
-hard_particle (default true): kn of each point from the stress it is expected to reach (the
+profile_strain (> 0: slab profiles of velocity and stress, in.stress_control's profile,
+a block mean every that strain at rate0; profiles.py) and hard_particle (default true): kn of each point from the stress it is expected to reach (the
 imposed sigma_xy = eta_f etar0 rate0 at imposed stress; the flow-curve study's at imposed
 rate), kn = max(kn, c sigma_xy d / 0.01) and dt = min(dt, 0.2 sqrt(m/kn))
 (../workflow/run_rules.py); false keeps kn and dt for every point (the committed sweeps).
@@ -111,6 +112,8 @@ def points_of(config):
                 var["dt"] = f"{dt:.6g}"
             # steps of the run: strain at rate0
             steps = round(strain / (rate0 * dt))
+            if "profile_strain" in config:    # slab profiles: a block every strain ~this at rate0
+                var["profile"] = 5 * max(1, round(float(config["profile_strain"]) / (rate0 * dt) / 5))
             pts.append(dict(name=name, control=control, value=value, phi=phi, seed=seed,
                             N=N, steps=steps, kn=kn, dt=dt, integrate=integrate, var=var))
     return pts

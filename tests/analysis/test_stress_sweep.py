@@ -10,6 +10,7 @@
 # hard-particle rule of the points (kn and dt from the imposed stress, or from the flow-curve
 # study's at imposed rate), the refusal of an explicit step past the squeeze limit, the overlaps,
 # kn, dt and sampling stride of a run's row, and the 2 % overlap flag in the table and the figure.
+# The slab profiles (profiles.py) of a linear flow and of a banded one, and the profile steps.
 #   usage: test_stress_sweep.py <examples/stress_control folder>
 
 import csv
@@ -21,6 +22,7 @@ import tempfile
 
 sys.path.insert(0, os.path.abspath(sys.argv[1]))
 import plot_sweep  # noqa: E402
+import profiles  # noqa: E402
 import sweep  # noqa: E402
 
 
@@ -250,6 +252,47 @@ def test_explicit_past_the_limit_is_refused():
     assert p["var"]["integrate"] == "nve/sphere" and p["dt"] == 5e-5, p
 
 
+def write_profiles(rundir, vx_of_y, sigma_of_z, ly=10.0, blocks=20):
+    """A run folder with profile files of fix ave/chunk's layout (10 slabs, blocks every 1000
+    steps; the slab values vx(y), n and s_xy with n s_xy = sigma(z)) and a log with its box."""
+    os.makedirs(rundir, exist_ok=True)
+    with open(os.path.join(rundir, "log.lammps"), "w") as f:
+        f.write(f"Created triclinic box = (0 0 0) to ({ly} {ly} {ly}) with tilt (0 0 0)\n")
+    for axis, values in (("y", vx_of_y), ("z", sigma_of_z)):
+        with open(os.path.join(rundir, f"profile_{axis}_stress_0.57_1_1.0.dat"), "w") as f:
+            f.write("# Chunk-averaged data\n# Timestep Number-of-chunks Total-count\n# Chunk Coord1 Ncount v density\n")
+            for b in range(1, blocks + 1):
+                f.write(f"{1000 * b} 10 400\n")
+                for k in range(10):
+                    c = 0.05 + 0.1 * k
+                    wobble = 0.001 * (-1) ** (b + k)    # block to block noise, mean zero
+                    v = values(c) + wobble
+                    f.write(f"  {k + 1} {c} 40 {v if axis == 'y' else v / 0.5} 0.5\n")
+
+
+def test_profiles():
+    """A linear vx(y) (rate 0.05 over L_y 10) and a uniform stress: spreads ~0; two bands,
+    the lower half at 1.5 times the mean rate and the upper at 0.5: a spread of 1 and a largest
+    deviation of 0.5; a stress of 2.2 over half the z slabs and 2.0 over the rest: a spread of
+    0.2 / 2.1. The profile steps of a config: strain 0.5 at rate0 0.05 and dt 2e-4, 50000."""
+    with tempfile.TemporaryDirectory() as d:
+        write_profiles(os.path.join(d, "linear"), lambda y: 0.5 * y, lambda z: 2.0)
+        out, prof = profiles.analyse(os.path.join(d, "linear"))
+        assert out["blocks"] == 11 and out["rate_spread"][0] < 0.05 and out["sigma_spread"][0] < 0.02, out
+        band = lambda y: 0.75 * y if y < 0.5 else 0.375 + 0.25 * (y - 0.5)    # noqa: E731
+        step = lambda z: 2.2 if z < 0.5 else 2.0    # noqa: E731
+        write_profiles(os.path.join(d, "band"), band, step)
+        out, prof = profiles.analyse(os.path.join(d, "band"))
+        # 9 differences: 4 at 0.075/unit, 1 across the band edge (0.05), 4 at 0.025; mean 0.05
+        assert abs(out["rate_spread"][0] - 1.0) < 0.05 and abs(out["rate_dev"][0] - 0.5) < 0.03, out
+        assert abs(out["sigma_spread"][0] - 0.2 / 2.1) < 0.01, out
+        profiles.figure(out, prof, os.path.join(d, "band.png"))
+        assert os.path.getsize(os.path.join(d, "band.png")) > 0
+    p, = sweep.points_of(dict(N=10, phi=0.57, seeds=[1], strain=3.0, dt=2e-4, kn=1e5,
+                              profile_strain=0.5, stress=[{"value": 0.1, "etar0": 30}]))
+    assert p["var"]["profile"] == 50000, p
+
+
 def test_points_pass_the_controller_settings():
     config = dict(N=1000, phi=0.57, seeds=[1, 2], strain=40, dt=2e-4, min_strain=10, gain=80,
                   average=0.003125, stress=[dict(value=1, etar0=280)], hard_particle=False)
@@ -265,6 +308,7 @@ def test_points_pass_the_controller_settings():
 
 if __name__ == "__main__":
     test_points_pass_the_controller_settings()
+    test_profiles()
     test_points_follow_the_hard_particle_rule()
     test_explicit_past_the_limit_is_refused()
     test_overlaps_of_a_run()
