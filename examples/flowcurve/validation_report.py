@@ -13,6 +13,9 @@ combined). The verdict reads "unchanged" where the change is within twice its er
 
     validation_report.py --csv results_validation.csv [--provenance FILE]
                          [--rst ../../doc/validation.rst] [--figures figures_validation]
+                         [--regimes results_regimes.csv]
+
+With --regimes, a section on the seed's three regimes with hard particles (regimes_section()).
 """
 
 import argparse
@@ -22,6 +25,7 @@ import sys
 
 try:
     import matplotlib
+    import numpy as np
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt  # noqa: E402
@@ -182,11 +186,77 @@ def knob_figure(knob, rows, states, path):
     plt.close(fig)
 
 
+def weighted_slope(x, y, e):
+    """The slope of ln y against ln x, weighted by the errors of ln y (e/y), and its error: for
+    3 or more points the fit's, scaled by the reduced chi^2 where that is above 1; for 2 the
+    two points' errors combined."""
+    lx, ly, sl = np.log(x), np.log(y), np.asarray(e) / np.asarray(y)
+    if len(lx) == 2:
+        run = lx[1] - lx[0]
+        return (ly[1] - ly[0]) / run, math.hypot(sl[0], sl[1]) / abs(run)
+    p, cov = np.polyfit(lx, ly, 1, w=1.0 / sl, cov="unscaled")
+    chi2 = float(np.sum(((ly - np.polyval(p, lx)) / sl) ** 2)) / (len(lx) - 2)
+    return p[0], math.sqrt(cov[0, 0] * max(1.0, chi2))
+
+
+def onset(sel):
+    """St where f first crosses 1/2, interpolated in ln St (NaN if it does not)."""
+    for a, b in zip(sel, sel[1:]):
+        if a["f"] < 0.5 <= b["f"]:
+            t = (0.5 - a["f"]) / (b["f"] - a["f"])
+            return math.exp(math.log(a["St"]) + t * (math.log(b["St"]) - math.log(a["St"])))
+    return math.nan
+
+
+def regimes_section(csv_path, figure_rel):
+    """The seed's three regimes with hard particles (config/regimes.yaml): per regime and phi the
+    onset St (f = 1/2), the frictional points (f >= 0.95), the slope d ln eta_r / d ln St over
+    them (1 on Bagnold's inertial branch), Z there against regime (a)'s frictional limit, and the
+    largest overlap."""
+    rows = [r for r in study.read_csv(csv_path) if r.get("knob", "") in ("", None)]
+    title = "The three flow-curve regimes with hard particles"
+    lines = [title, "-" * len(title), "",
+             f"Study ``examples/flowcurve/config/regimes.yaml`` ({len(rows)} rows, "
+             f"{core_hours(rows):.1f} core-hours): the seed's Figs. 2a-c with the hard-particle rule. "
+             "Onset: the St (regime (a): the gdot/gdot_0) where f crosses 1/2; the slope is "
+             "d ln eta_r / d ln St over the points with f >= 0.95 (1 on the frictional inertial "
+             "branch, eta_r ~ gdot), weighted by their errors; Z_fr is against regime (a)'s "
+             "frictional limit (gdot/gdot_0 = 1) at the same phi.", "",
+             f".. image:: {figure_rel}", "   :alt: flow curves of the three regimes with hard particles", ""]
+    table = []
+    for regime in "abc":
+        for phi in sorted({r["phi"] for r in rows if r["regime"] == regime}):
+            sel = sorted([r for r in rows if r["regime"] == regime and r["phi"] == phi and r["hmax"] == 0.05],
+                         key=lambda r: r["St"] if regime != "a" else r["gdot_over_gdot0"])
+            fr = [r for r in sel if r["f"] >= 0.95]
+            ref = [r for r in rows if r["regime"] == "a" and r["phi"] == phi and r["gdot_over_gdot0"] == 1.0]
+            z_ratio = ""
+            if fr and ref and regime != "a":
+                z_ratio = f"{fr[-1]['Z_fr']:.2f} / {ref[0]['Z_fr']:.2f}"
+            slope = "--"
+            if regime != "a" and len(fr) >= 2:
+                m, e = weighted_slope([r["St"] for r in fr], [r["eta_r"] for r in fr],
+                                      [r["eta_r_se"] for r in fr])
+                slope = f"{m:.2f} +- {e:.2f}"
+            if regime == "a":
+                x_on = onset([dict(r, St=r["gdot_over_gdot0"]) for r in sel])
+            else:
+                x_on = onset(sel)
+            st_range = f"{fr[0]['St']:g}-{fr[-1]['St']:g}" if regime != "a" and fr else "--"
+            table.append([regime, f"{phi:g}", "--" if math.isnan(x_on) else f"{x_on:.3g}",
+                          f"{len(fr)}", st_range, slope, f"{max(r['f'] for r in sel):.3f}",
+                          z_ratio or "--", f"{100 * max(r['max_overlap'] for r in sel):.2f}",
+                          f"{int(sel[0]['seeds'])}"])
+    header = ["regime", "phi", "onset", "points f >= 0.95", "their St", "slope", "largest f",
+              "Z_fr: top St / (a)", "max overlap %", "packings"]
+    return "\n".join(lines + [rst_table(header, table), ""])
+
+
 def core_hours(rows):
     return sum(r["core_hours_per_strain"] * r["strain"] * r["seeds"] for r in rows)
 
 
-def report(csv_path, figdir, rst_path, provenance=None):
+def report(csv_path, figdir, rst_path, provenance=None, regimes=None):
     rows = study.read_csv(csv_path)
     rows = [r for r in rows if r.get("knob", "") not in ("", None)]
     states = sorted({(r["phi"], r["gdot_over_gdot0"]) for r in rows})
@@ -216,6 +286,9 @@ def report(csv_path, figdir, rst_path, provenance=None):
              ""]
     for k in knobs:
         lines.append(knob_section(k, rows, states, figdir_rel))
+    if regimes:
+        figure = os.path.join(os.path.dirname(os.path.abspath(regimes)), "figures_regimes", "flow_curves.png")
+        lines.append(regimes_section(regimes, os.path.relpath(figure, os.path.dirname(os.path.abspath(rst_path)))))
     with open(rst_path, "w") as f:
         f.write("\n".join(lines))
 
@@ -227,8 +300,9 @@ def main():
     ap.add_argument("--provenance", help="the study's provenance file, named in the header")
     ap.add_argument("--rst", default=os.path.join(REPO, "doc", "validation.rst"))
     ap.add_argument("--figures", default=os.path.join(HERE, "figures_validation"))
+    ap.add_argument("--regimes", help="the regimes study's CSV (config/regimes.yaml): its section")
     args = ap.parse_args()
-    report(args.csv, args.figures, args.rst, args.provenance)
+    report(args.csv, args.figures, args.rst, args.provenance, args.regimes)
 
 
 if __name__ == "__main__":

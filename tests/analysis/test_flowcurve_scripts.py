@@ -339,6 +339,28 @@ def test_validation_report(folder):
     assert "0.55 1           0.25" in text and "1 (default)" in text, text
     for k in ("dt", "kn"):
         assert os.path.getsize(os.path.join(folder, "fig", f"validation_{k}.png")) > 0
+    # the regimes section: regime (b) at phi 0.55 frictional from St 3 with eta_r = 100 St
+    # (slope 1), 5 % errors, onset between St 1 (f 0.3) and 3 (f 0.96) at sqrt(3) in ln St
+    # interpolation of f (0.5 at 0.2/0.66 of the way); Z_fr against regime (a)'s limit
+    base = dict(common, **parts)
+    base.update(hmax=0.05, seeds=3, max_overlap=0.005)
+    for k in ("f", "Z_fr"):
+        base.pop(k)
+    reg = [dict(base, regime="b", set="onset_st1", St=st, gdot_over_gdot0=st / 10,
+                eta_r=(100 * st if f >= 0.95 else 50.0), eta_r_se=(5 * st if f >= 0.95 else 1.0),
+                f=f, Z_fr=2.0)
+           for st, f in ((0.3, 0.0), (1.0, 0.3), (3.0, 0.96), (10.0, 0.99), (30.0, 0.995))]
+    reg.append(dict(base, f=0.99, regime="a", St=0.05, gdot_over_gdot0=1.0, eta_r=300.0,
+                    eta_r_se=3.0, Z_fr=2.5))
+    for r in reg:
+        r.pop("knob", None), r.pop("knob_value", None)
+    study.write_csv(reg, os.path.join(folder, "results_regimes.csv"))
+    section = validation_report.regimes_section(os.path.join(folder, "results_regimes.csv"), "x.png")
+    expected_onset = math.exp(math.log(3.0) * (0.2 / 0.66))
+    assert f"{expected_onset:.3g}" in section and "1.00 +- 0.0" in section, section
+    assert "2.00 / 2.50" in section and "3-30" in section, section
+    m, e = validation_report.weighted_slope([1.0, 10.0], [1.0, 100.0], [0.1, 10.0])
+    assert abs(m - 2.0) < 1e-12 and abs(e - math.hypot(0.1, 0.1) / math.log(10.0)) < 1e-12
 
 
 def test_flagged_points_in_the_figures(folder):

@@ -29,3 +29,4 @@ only: [validation]
 ranks: 1
 speed: 2.3                  # Matom-step/s of one core with fix nve/sphere/clm (N 5000: README, "Cost")
 figures: figures_validation
+regimes: results_regimes.csv   # the section on the three regimes (make_study.sh regimes first)
