@@ -39,6 +39,9 @@ MUTANTS=(
   "no-implicit-virial|$P/fix_nve_sphere_clm.cpp|if (pair->vflag_either) tally_implicit_virial<DOF>();|(void) 0;|the stress reports the lubrication of the step's start velocity, not the implicit force"
   "normal-law-tangential|$P/lubrication_law.h|if (set != ResistanceSet::Normal) {|if (true) {|resistance normal keeps the tangential modes"
   "radius-growth-unchecked|$P/pair_lubricate_clm.cpp|if (radius[i] > maxrad[type[i]])|if (false)|a sphere grown during a run (fix adapt) silently loses lubrication beyond the stale cut-off"
+  "dashpot-factor-half|$P/lubrication_law.h|return 4.0 * kn * relaxation_time /|return 2.0 * kn * relaxation_time /|dashpot: LF_DEM's normal dashpot at half its strength (relaxation in 2 t_r)"
+  "dashpot-never-applied|$P/pair_lubricate_clm_eval.h|if (h < 0.0 && g.dashpot > 0.0)|if (h < -1.0 && g.dashpot > 0.0)|dashpot: the squeeze held at the floor inside contacts, the keyword ignored"
+  "dashpot-not-restarted|$P/pair_lubricate_clm.cpp|if (dashpot_time > 0.0) fwrite(&dashpot_time, sizeof(double), 1, fp);|(void) 0;|dashpot: its time left out of restart files"
 )
 # the tests in this order, fastest first; a mutant's run stops at the first test that fails
 # (the one reported as catching it; later tests may catch it too)

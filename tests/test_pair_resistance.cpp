@@ -168,6 +168,27 @@ TEST_P(PublishedRotation, TranslationIsY11A)
 INSTANTIATE_TEST_SUITE_P(BetaOneAndOnePointFour, PublishedRotation,
                          ::testing::Values(Ratio{1.0}, Ratio{1.4}, Ratio{1.0 / 1.4}));
 
+// LF_DEM's contact dashpot (ContactDashpot with relaxation_time t_r): the squeeze's leading
+// 1/xi coefficient, a_i 2 lambda^2/(1 + lambda)^3 (Jeffrey & Onishi's g1), times 4 kn t_r /
+// (6 pi eta a) for its length unit a; for two spheres of that radius the normal resistance
+// 6 pi eta times it is kn t_r (the overlap relaxes in t_r), independent of eta.
+TEST(PairResistance, LfdemDashpotRelaxesInItsTime)
+{
+  const double pi = 3.14159265358979323846, kn = 2.0e4, t_r = 0.02;
+  for (double eta : {1.0, 0.37}) {
+    const LubeCLM::ResistanceCoeffs equal =
+        LubeCLM::resistance_coeffs(0.5, 0.5, LubeCLM::ResistanceSet::JeffreyOnishi, LubeCLM::PumpForm::KimKarrila);
+    const double factor = LubeCLM::dashpot_factor(kn, t_r, eta, 0.5);
+    EXPECT_NEAR(6.0 * pi * eta * LubeCLM::dashpot_squeeze(equal, factor), kn * t_r, 1e-9 * kn * t_r);
+    // unequal spheres (0.5, 0.7) in the unit a = 0.5: a_i g1(lambda) 4 kn t_r / (6 pi eta a)
+    const LubeCLM::ResistanceCoeffs unequal =
+        LubeCLM::resistance_coeffs(0.5, 0.7, LubeCLM::ResistanceSet::JeffreyOnishi, LubeCLM::PumpForm::KimKarrila);
+    const double l = 0.7 / 0.5, g1 = 2.0 * l * l / std::pow(1.0 + l, 3);
+    EXPECT_NEAR(LubeCLM::dashpot_squeeze(unequal, factor), 0.5 * g1 * 4.0 * kn * t_r / (6.0 * pi * eta * 0.5),
+                1e-12);
+  }
+}
+
 TEST(PairResistance, SymmetricAndPositiveSemiDefinite)
 {
   for (double beta : {1.0, 1.4, 1.0 / 1.4, 3.0})

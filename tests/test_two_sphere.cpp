@@ -220,6 +220,37 @@ TEST(TwoSphere, GapClampedAtHmin)
   EXPECT_NEAR(forces_at_setup(p).f[0], at_floor, 1e-10 * std::fabs(at_floor));
 }
 
+// The comparison mode (keyword dashpot t_r): inside a contact the squeeze is LF_DEM's dashpot,
+// kn t_r for two spheres of the smallest radius (here both 0.5), on top of the spring; outside
+// contacts nothing changes; the batched and scalar kernels agree (the mode takes the scalar).
+TEST(TwoSphere, LfdemDashpotInsideContacts)
+{
+  Pair2 p;
+  p.ai = p.aj = 0.5;
+  p.coeffs = "1000 0 0 0";
+  p.setup = "set atom 1 vx 0.1";
+  p.gap = -1e-3;
+  p.style_args = "dashpot 0.01";
+  const double kn = 1000.0, t_r = 0.01, v = 0.1, overlap = 1e-3;
+  EXPECT_NEAR(forces_at_setup(p).f[0], -kn * overlap - kn * t_r * v, 1e-9);
+  p.style_args = "dashpot 0.01 kernel scalar";
+  EXPECT_NEAR(forces_at_setup(p).f[0], -kn * overlap - kn * t_r * v, 1e-9);
+  // without it, the squeeze at the floor: far stiffer than the dashpot
+  p.style_args = "";
+  EXPECT_LT(forces_at_setup(p).f[0], -kn * overlap - 100.0 * kn * t_r * v);
+  // unequal spheres (0.5, 0.7): the unit is the smaller radius, 0.5
+  p.aj = 0.7;
+  p.style_args = "dashpot 0.01";
+  const double l = 0.7 / 0.5, g1 = 2.0 * l * l / std::pow(1.0 + l, 3);
+  EXPECT_NEAR(forces_at_setup(p).f[0], -kn * overlap - 6.0 * PI * 0.5 * g1 * 4.0 * kn * t_r / (6.0 * PI * 0.5) * v,
+              1e-9);
+  // a gap: the lubrication of the default law, untouched
+  p.gap = 0.01;
+  const double with = forces_at_setup(p).f[0];
+  p.style_args = "";
+  EXPECT_EQ(forces_at_setup(p).f[0], with);
+}
+
 TEST(TwoSphere, NoLubricationBeyondHmax)
 {
   Pair2 p;

@@ -235,6 +235,25 @@ LUBECLM_ALWAYS_INLINE Resistance resistance_shared_gap(const ResistanceCoeffs &c
   return r;
 }
 
+// LF_DEM's contact dashpot (the comparison mode, pair_style keyword dashpot t_r). LF_DEM
+// switches lubrication off inside a contact and puts there a dashpot whose normal resistance is
+// the squeeze's leading term, 1/xi replaced by 4 kn t_r in its units (force 6 pi eta a^2 gdot,
+// length a the smallest radius, time 1/gdot): 4 kn t_r / (6 pi eta a) in ours, gdot cancels.
+// Two equal spheres of radius a then relax their overlap in t_r: (6 pi eta) (a/4) 4 kn t_r /
+// (6 pi eta a) = kn t_r. Its tangential resistances (the leading ln terms at the shifted gap
+// floor, ln(1/delta)) are those of the floor here: only the squeeze changes.
+inline double dashpot_factor(double kn, double relaxation_time, double eta, double a_ref)
+{
+  return 4.0 * kn * relaxation_time / (6.0 * 3.14159265358979323846 * eta * a_ref);
+}
+
+// The squeeze resistance of a pair inside a contact with LF_DEM's dashpot (a length, as
+// Resistance's): the leading 1/xi coefficient of its X11A times dashpot_factor().
+inline double dashpot_squeeze(const ResistanceCoeffs &c, double factor)
+{
+  return c.squeeze_i.c_inv * factor;
+}
+
 // The resistances at effective gap heff (> 0, already clamped): one log and
 // one division for the laws with the symmetric gap, one of each per side for
 // the stock law.

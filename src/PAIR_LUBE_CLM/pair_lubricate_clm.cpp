@@ -32,10 +32,12 @@ using namespace LubeCLM;
 using MathConst::MY_PI;
 
 static constexpr double BIG = 1.0e300;
+// in the third flag of the restart settings: the dashpot time follows them
+static constexpr int DASHPOT_FLAG = 1 << 8;
 static const char STYLE_NAME[] = "Pair style lubricate/clm";
 static const char STYLE_USAGE[] =
     "pair_style lubricate/clm eta_f [hmin f] [hmax f] [resistance jo|normal|seed|poly] [pump kk|seed] "
-    "[friction clm|lfdem] [kernel batched|scalar]";
+    "[friction clm|lfdem] [dashpot t_r] [kernel batched|scalar]";
 static const char COEFF_NAME[] = "Pair coeff lubricate/clm";
 static const char COEFF_USAGE[] = "pair_coeff I J kn kt mu F_CL";
 
@@ -65,6 +67,7 @@ static const char cite_jeffrey_onishi[] =
 
 PairLubricateCLM::PairLubricateCLM(LAMMPS *lmp) :
     Pair(lmp), vatom_part(nullptr), eta(0.0), hmin_factor(0.001), hmax_factor(0.05),
+    dashpot_time(0.0), dashpot_length(0.0),
     resistance_set(ResistanceSet::JeffreyOnishi), pump_form(PumpForm::KimKarrila),
     friction_rule(FrictionRule::CLM), kn(nullptr), kt(nullptr), mu(nullptr), fcl(nullptr),
     atom_ntypes(0), dt(0.0), nmax_part(0), maxrad(nullptr), fix_history(nullptr), history_newton(-1), neighprev(0), overlap_seen(false),
@@ -308,7 +311,7 @@ PairLubricateCLM::PairGeometry PairLubricateCLM::geometry(double ai, double aj) 
 {
   const double dij = pair_diameter(ai, aj);
   return {ai, aj, hmin_factor * dij, hmax_factor * dij, OVERLAP_WARN * dij,
-          resistance_coeffs(ai, aj, resistance_set, pump_form)};
+          resistance_coeffs(ai, aj, resistance_set, pump_form), 0.0};
 }
 
 /* ---------------------------------------------------------------------- */
@@ -347,6 +350,7 @@ void PairLubricateCLM::settings(int narg, char **arg)
   pump_form = PumpForm::KimKarrila;
   friction_rule = FrictionRule::CLM;
   kernel = Kernel::Batched;
+  dashpot_time = 0.0;
 
   bool pump_given = false;
   int iarg = 1;
@@ -354,7 +358,7 @@ void PairLubricateCLM::settings(int narg, char **arg)
     const std::string key = arg[iarg];
     // an unknown word first: a stray number is an extra argument, not a keyword without value
     if (key != "hmin" && key != "hmax" && key != "pump" && key != "friction" && key != "resistance" &&
-        key != "kernel")
+        key != "kernel" && key != "dashpot")
       error->all(FLERR, "Unknown pair_style lubricate/clm keyword: {} (usage: {})", key,
                  STYLE_USAGE);
     if (iarg + 1 >= narg)
@@ -392,6 +396,11 @@ void PairLubricateCLM::settings(int narg, char **arg)
         error->all(FLERR,
                    "Pair style lubricate/clm: resistance must be jo, normal, seed or poly, not {}",
                    val);
+    } else if (key == "dashpot") {
+      dashpot_time = number_arg(lmp, STYLE_NAME, "dashpot", val, STYLE_USAGE);
+      if (dashpot_time <= 0.0)
+        error->all(FLERR, "Pair style lubricate/clm: dashpot = {} must be > 0 (LF_DEM's "
+                   "contact.relaxation_time, a time)", dashpot_time);
     } else if (key == "kernel") {
       if (val == "batched")
         kernel = Kernel::Batched;
@@ -412,6 +421,10 @@ void PairLubricateCLM::settings(int narg, char **arg)
                    : resistance_set == ResistanceSet::Normal ? "normal"
                                                               : "poly");
 
+  // the dashpot replaces the leading 1/xi term of a squeeze that shares one gap for both spheres
+  if (dashpot_time > 0.0 && resistance_set == ResistanceSet::StockPoly)
+    error->all(FLERR, "Pair style lubricate/clm: keyword dashpot needs resistance jo, normal or "
+               "seed (not poly, whose squeeze has a gap per sphere)");
   if (hmin_factor <= 0.0)
     error->all(FLERR, "Pair style lubricate/clm: hmin = {} must be > 0", hmin_factor);
   if (hmax_factor <= hmin_factor)
@@ -541,6 +554,13 @@ void PairLubricateCLM::init_style()
   for (int i = 0; i < atom->nlocal; i++)
     local[atom->type[i]] = MAX(local[atom->type[i]], atom->radius[i]);
   MPI_Allreduce(local.data(), maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  // LF_DEM's length unit, in which its dashpot is set: the smallest radius
+  if (dashpot_time > 0.0) {
+    double smallest = BIG;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->radius[i] > 0.0) smallest = MIN(smallest, atom->radius[i]);
+    MPI_Allreduce(&smallest, &dashpot_length, 1, MPI_DOUBLE, MPI_MIN, world);
+  }
 
   overlap_seen = overlap_warned = false;
   check_timestep();
@@ -627,7 +647,13 @@ void PairLubricateCLM::check_timestep()
       stable_dt_contact = MIN(stable_dt_contact, contact_dt);
       if (eta <= 0.0) continue;
       const PairGeometry g = geometry(maxrad[i], maxrad[j]);
-      const double drag = drag_factor() * resistance(g.coeffs, g.hmin).squeeze_i;
+      // the stiffest squeeze of the pair: at the floor, or LF_DEM's dashpot inside contacts
+      const double drag =
+          drag_factor() *
+          MAX(resistance(g.coeffs, g.hmin).squeeze_i,
+              dashpot_time > 0.0
+                  ? dashpot_squeeze(g.coeffs, dashpot_factor(kn[i][j], dashpot_time, eta, dashpot_length))
+                  : 0.0);
       const double lube_dt = m / (force->ftm2v * drag);
       // fix nve/sphere/clm takes the squeeze resistance implicitly: no limit then
       if (dt_now > DENSE_LUBE_FRACTION * lube_dt && !implicit && comm->me == 0)
@@ -662,13 +688,16 @@ double PairLubricateCLM::init_one(int i, int j)
   const int n = atom->ntypes + 1;
   if (atom_ntypes != atom->ntypes || static_cast<int>(geometry_table.size()) != n * n) {
     atom_ntypes = atom->ntypes;
-    geometry_table.assign(n * n, PairGeometry{-1.0, -1.0, 0.0, 0.0, 0.0, {}});
+    geometry_table.assign(n * n, PairGeometry{-1.0, -1.0, 0.0, 0.0, 0.0, {}, 0.0});
     contact_table.assign(n * n, LubeCLM::ContactCoeffs{0.0, 0.0, 0.0, 0.0});
   }
   contact_table[i * n + j] = contact_table[j * n + i] = {kn[i][j], kt[i][j], mu[i][j], fcl[i][j]};
   if (maxrad[i] > 0.0 && maxrad[j] > 0.0) {
     geometry_table[i * n + j] = geometry(maxrad[i], maxrad[j]);
     geometry_table[j * n + i] = geometry(maxrad[j], maxrad[i]);
+    if (dashpot_time > 0.0 && eta > 0.0)
+      geometry_table[i * n + j].dashpot = geometry_table[j * n + i].dashpot =
+          dashpot_factor(kn[i][j], dashpot_time, eta, dashpot_length);
   }
   return radii2cut(maxrad[i], maxrad[j]);
 }
@@ -692,12 +721,15 @@ double PairLubricateCLM::atom2cut(int i)
 
 void PairLubricateCLM::write_restart_settings(FILE *fp)
 {
+  // the third flag carries DASHPOT_FLAG when the dashpot time follows: files written before
+  // the keyword existed read as before
   const int flags[3] = {static_cast<int>(resistance_set), static_cast<int>(pump_form),
-                        static_cast<int>(friction_rule)};
+                        static_cast<int>(friction_rule) | (dashpot_time > 0.0 ? DASHPOT_FLAG : 0)};
   fwrite(&eta, sizeof(double), 1, fp);
   fwrite(&hmin_factor, sizeof(double), 1, fp);
   fwrite(&hmax_factor, sizeof(double), 1, fp);
   fwrite(flags, sizeof(int), 3, fp);
+  if (dashpot_time > 0.0) fwrite(&dashpot_time, sizeof(double), 1, fp);
 }
 
 void PairLubricateCLM::read_restart_settings(FILE *fp)
@@ -708,14 +740,18 @@ void PairLubricateCLM::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &hmin_factor, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &hmax_factor, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, flags, sizeof(int), 3, fp, nullptr, error);
+    dashpot_time = 0.0;
+    if (flags[2] & DASHPOT_FLAG)
+      utils::sfread(FLERR, &dashpot_time, sizeof(double), 1, fp, nullptr, error);
   }
   MPI_Bcast(&eta, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&hmin_factor, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&hmax_factor, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&dashpot_time, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(flags, 3, MPI_INT, 0, world);
   resistance_set = static_cast<ResistanceSet>(flags[0]);
   pump_form = static_cast<PumpForm>(flags[1]);
-  friction_rule = static_cast<FrictionRule>(flags[2]);
+  friction_rule = static_cast<FrictionRule>(flags[2] & ~DASHPOT_FLAG);
 }
 
 void PairLubricateCLM::write_restart(FILE *fp)
@@ -805,6 +841,10 @@ void PairLubricateCLM::print_settings(const std::string &law)
   if (stable_dt_contact < BIG) text += fmt::format(", limits 0.2 sqrt(m/kn) = {:.4g}", stable_dt_contact);
   if (eta > 0.0 && stable_dt_lube < BIG)
     text += fmt::format(" and m/(6 pi eta a_sq(h_min)) = {:.4g}", stable_dt_lube);
+  if (dashpot_time > 0.0)
+    text += fmt::format("; comparison mode: LF_DEM's contact dashpot inside contacts, relaxation "
+                        "time {} with length unit a = {} (the smallest radius)",
+                        dashpot_time, dashpot_length);
   if (text == last_summary) return;
   last_summary = text;
   // one paragraph, wrapped at 80 columns

@@ -92,6 +92,8 @@ class PairLubricateCLM : public Pair {
   // global settings
   double eta;                        // fluid viscosity
   double hmin_factor, hmax_factor;   // gap floor and cut-off, in units of d_ij
+  double dashpot_time;               // LF_DEM's contact.relaxation_time (keyword dashpot), 0: off
+  double dashpot_length;             // its length unit a: the smallest radius (init_style())
   LubeCLM::ResistanceSet resistance_set;
   LubeCLM::PumpForm pump_form;
   LubeCLM::FrictionRule friction_rule;
@@ -106,6 +108,7 @@ class PairLubricateCLM : public Pair {
     double hmin, hmax;      // absolute gap floor and lubrication cut-off
     double overlap_warn;    // overlap above which contacts are too soft (warning)
     LubeCLM::ResistanceCoeffs coeffs;
+    double dashpot;         // LF_DEM's contact dashpot: dashpot_factor() of the type pair, 0 off
   };
   std::vector<PairGeometry> geometry_table;    // (ntypes+1)^2, filled by init_one()
   std::vector<LubeCLM::ContactCoeffs> contact_table;    // (ntypes+1)^2, by init_one()
@@ -116,6 +119,7 @@ class PairLubricateCLM : public Pair {
     const PairGeometry &g = geometry_table[itype * (atom_ntypes + 1) + jtype];
     if (g.ai == ai && g.aj == aj) return g;
     scratch = geometry(ai, aj);
+    scratch.dashpot = g.dashpot;
     return scratch;
   }
   int atom_ntypes;

@@ -109,7 +109,10 @@ PairLubricateCLM::lubrication(const LubeCLM::Separation &sep, double radi, doubl
 {
   const double h = sep.r - radi - radj;
   const double heff = std::max(h, g.hmin);
-  const LubeCLM::Resistance res = LubeCLM::resistance(g.coeffs, heff);
+  LubeCLM::Resistance res = LubeCLM::resistance(g.coeffs, heff);
+  // LF_DEM's contact dashpot (the comparison mode) instead of the squeeze held at the floor
+  if (h < 0.0 && g.dashpot > 0.0)
+    res.squeeze_i = res.squeeze_j = LubeCLM::dashpot_squeeze(g.coeffs, g.dashpot);
   const double n[3] = {sep.del[0] * sep.rinv, sep.del[1] * sep.rinv, sep.del[2] * sep.rinv};
   return {LubeCLM::pair_forces(LAW, g.coeffs, res, n, vij, wi, wj, drag, spin), res};
 }
@@ -210,7 +213,8 @@ template <class Sink> void PairLubricateCLM::eval(int iifrom, int iito, Sink &si
     case ResistanceSet::JeffreyOnishi:
     case ResistanceSet::Normal:    // the same loops: its tangential coefficients are zero
       if (evflag) return eval_pairs<true, ResistanceSet::JeffreyOnishi>(iifrom, iito, sink);
-      if (kernel == Kernel::Batched) return eval_batched(iifrom, iito, sink);
+      // the batched loop has no dashpot: the comparison mode takes the scalar one
+      if (kernel == Kernel::Batched && dashpot_time <= 0.0) return eval_batched(iifrom, iito, sink);
       return eval_pairs<false, ResistanceSet::JeffreyOnishi>(iifrom, iito, sink);
     case ResistanceSet::Seed:
       return evflag ? eval_pairs<true, ResistanceSet::Seed>(iifrom, iito, sink)
