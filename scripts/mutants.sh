@@ -41,6 +41,7 @@ MUTANTS=(
   "radius-growth-unchecked|$P/pair_lubricate_clm.cpp|if (radius[i] > maxrad[type[i]])|if (false)|a sphere grown during a run (fix adapt) silently loses lubrication beyond the stale cut-off"
   "dashpot-factor-half|$P/lubrication_law.h|return 4.0 * kn * relaxation_time /|return 2.0 * kn * relaxation_time /|dashpot: LF_DEM's normal dashpot at half its strength (relaxation in 2 t_r)"
   "dashpot-never-applied|$P/pair_lubricate_clm_eval.h|if (h < 0.0 && g.dashpot > 0.0)|if (h < -1.0 && g.dashpot > 0.0)|dashpot: the squeeze held at the floor inside contacts, the keyword ignored"
+  "gap-shift-ignored|$P/pair_lubricate_clm_eval.h|const double heff = gap_shift && h > 0.0 ? h + g.hmin : std::max(h, g.hmin);|const double heff = std::max(h, g.hmin);|gap shift: the floor law, the keyword ignored"
   "dashpot-not-restarted|$P/pair_lubricate_clm.cpp|if (dashpot_time > 0.0) fwrite(&dashpot_time, sizeof(double), 1, fp);|(void) 0;|dashpot: its time left out of restart files"
 )
 # the tests in this order, fastest first; a mutant's run stops at the first test that fails

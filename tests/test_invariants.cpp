@@ -199,7 +199,7 @@ TEST(Invariants, RestartNonDefaultSettingsTwoRanksToOne)
   const int n = 300;
   const std::string file = "invariants_restart_settings.bin";
   const std::string model =
-      " 1.0 hmin 0.003 hmax 0.08 friction lfdem resistance seed pump seed dashpot 0.02\n"
+      " 1.0 hmin 0.003 hmax 0.08 friction lfdem resistance seed pump seed dashpot 0.02 gap shift\n"
       "pair_coeff 1 1 1.0e4 2857.0 1.0 1.0\npair_coeff 1 2 1.4e4 4000.0 0.6 1.5\n"
       "pair_coeff 2 2 2.0e4 5714.0 0.8 2.5\n";
   ShearedState straight, fresh_default;

@@ -251,6 +251,33 @@ TEST(TwoSphere, LfdemDashpotInsideContacts)
   EXPECT_EQ(forces_at_setup(p).f[0], with);
 }
 
+// gap shift (LF_DEM's regularisation 1/(h + delta)): the squeeze at gap h is the floor law's at
+// h + h_min (the force of a normal approach depends on the gap only); inside a contact both take
+// h_min (LF_DEM's gap there is 0, shifted: delta).
+TEST(TwoSphere, GapShiftIsTheFloorLawAtTheShiftedGap)
+{
+  Pair2 p;
+  p.ai = p.aj = 0.5;    // d_ij 0.5, h_min 5e-4: gaps the input writes exactly (6 decimals)
+  p.setup = "set atom 1 vx 0.1";
+  const double hmin = 0.001 * dij_of(p);
+  for (double h : {0.5 * hmin, 3.0 * hmin, 0.02 * dij_of(p)}) {
+    p.style_args = "gap shift";
+    p.gap = h;
+    const Result shifted = forces_at_setup(p);
+    p.style_args = "";
+    p.gap = h + hmin;
+    const Result floor = forces_at_setup(p);
+    EXPECT_NEAR(shifted.f[0], floor.f[0], 1e-12 * std::fabs(floor.f[0])) << "h = " << h;
+    EXPECT_NEAR(shifted.f[3], -shifted.f[0], 1e-12 * std::fabs(floor.f[0])) << "h = " << h;
+  }
+  p.coeffs = "1e-300 0 0 0";
+  p.gap = -1e-4;
+  p.style_args = "gap shift";
+  const double inside = forces_at_setup(p).f[0];
+  p.style_args = "";
+  EXPECT_EQ(forces_at_setup(p).f[0], inside);
+}
+
 TEST(TwoSphere, NoLubricationBeyondHmax)
 {
   Pair2 p;

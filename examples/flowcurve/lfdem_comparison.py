@@ -15,7 +15,8 @@ range h_max:
   comparison mode  LF_DEM's settings in our units (its kn 1e4 in 6 pi eta a gdot: kn 4712 at
              gdot 0.05, a = 0.5), strain 2 averaged over 0.5-2 as the LF_DEM runs: its contact
              dashpot (pair keyword dashpot, contact.relaxation_time 1e-3/gdot = 0.02) at h_max
-             0.05 and 0.5, and the default model at the same kn; one frictional point with its
+             0.05 and 0.5, with and without its regularisation 1/(h + delta) (gap shift), and
+             the default model at the same kn; one frictional point with its
              critical-load friction (friction lfdem, mu 1, kt = kn/2, F_CL = 6 pi eta a^2 gdot
              / 100: gdot/gdot_0 = 100), with and without the dashpot
 
@@ -72,7 +73,12 @@ def runs():
     for hmax in (0.05, 0.5):
         out.append((f"lfdem_mode_h{hmax:g}", LFDEM_GDOT, LFDEM_KN, hmax, 2e-4, imp, dashpot))
         out.append((f"default_lfdem_kn_h{hmax:g}", LFDEM_GDOT, LFDEM_KN, hmax, 2e-4, imp, long))
+    # the dashpot and LF_DEM's regularisation 1/(h + delta) outside contacts (pair keyword gap shift)
+    shifted = dict(dashpot, gap="shift")
+    for hmax in (0.05, 0.5):
+        out.append((f"lfdem_mode_shift_h{hmax:g}", LFDEM_GDOT, LFDEM_KN, hmax, 2e-4, imp, shifted))
     out.append(("lfdem_mode_clm", LFDEM_GDOT, LFDEM_KN, 0.05, 2e-4, imp, dict(dashpot, **friction)))
+    out.append(("lfdem_mode_shift_clm", LFDEM_GDOT, LFDEM_KN, 0.05, 2e-4, imp, dict(shifted, **friction)))
     out.append(("default_lfdem_kn_clm", LFDEM_GDOT, LFDEM_KN, 0.05, 2e-4, imp, dict(long, **friction)))
     return out
 
@@ -80,7 +86,7 @@ def runs():
 def point_of(name, st, kn, hmax, dt, integrate, extra=None):
     """The in.flowcurve run of one comparison (study.lmp_args), refused past the explicit
     squeeze limit; extra: its strain and in.flowcurve variables beyond the frictionless default
-    (dashpot, friction, fcl, ktratio)."""
+    (dashpot, gap, friction, fcl, ktratio)."""
     extra = dict(extra or {})
     run_rules.refuse_unstable_explicit(name, integrate, dt, study.ETA_F)
     strain = extra.pop("strain", STRAIN)

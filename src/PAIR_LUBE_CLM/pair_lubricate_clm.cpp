@@ -32,12 +32,12 @@ using namespace LubeCLM;
 using MathConst::MY_PI;
 
 static constexpr double BIG = 1.0e300;
-// in the third flag of the restart settings: the dashpot time follows them
-static constexpr int DASHPOT_FLAG = 1 << 8;
+// in the third flag of the restart settings: the dashpot time follows them; the gap is shifted
+static constexpr int DASHPOT_FLAG = 1 << 8, GAP_SHIFT_FLAG = 1 << 9;
 static const char STYLE_NAME[] = "Pair style lubricate/clm";
 static const char STYLE_USAGE[] =
     "pair_style lubricate/clm eta_f [hmin f] [hmax f] [resistance jo|normal|seed|poly] [pump kk|seed] "
-    "[friction clm|lfdem] [dashpot t_r] [kernel batched|scalar]";
+    "[friction clm|lfdem] [dashpot t_r] [gap floor|shift] [kernel batched|scalar]";
 static const char COEFF_NAME[] = "Pair coeff lubricate/clm";
 static const char COEFF_USAGE[] = "pair_coeff I J kn kt mu F_CL";
 
@@ -67,7 +67,7 @@ static const char cite_jeffrey_onishi[] =
 
 PairLubricateCLM::PairLubricateCLM(LAMMPS *lmp) :
     Pair(lmp), vatom_part(nullptr), eta(0.0), hmin_factor(0.001), hmax_factor(0.05),
-    dashpot_time(0.0), dashpot_length(0.0),
+    dashpot_time(0.0), dashpot_length(0.0), gap_shift(false),
     resistance_set(ResistanceSet::JeffreyOnishi), pump_form(PumpForm::KimKarrila),
     friction_rule(FrictionRule::CLM), kn(nullptr), kt(nullptr), mu(nullptr), fcl(nullptr),
     atom_ntypes(0), dt(0.0), nmax_part(0), maxrad(nullptr), fix_history(nullptr), history_newton(-1), neighprev(0), overlap_seen(false),
@@ -351,6 +351,7 @@ void PairLubricateCLM::settings(int narg, char **arg)
   friction_rule = FrictionRule::CLM;
   kernel = Kernel::Batched;
   dashpot_time = 0.0;
+  gap_shift = false;
 
   bool pump_given = false;
   int iarg = 1;
@@ -358,7 +359,7 @@ void PairLubricateCLM::settings(int narg, char **arg)
     const std::string key = arg[iarg];
     // an unknown word first: a stray number is an extra argument, not a keyword without value
     if (key != "hmin" && key != "hmax" && key != "pump" && key != "friction" && key != "resistance" &&
-        key != "kernel" && key != "dashpot")
+        key != "kernel" && key != "dashpot" && key != "gap")
       error->all(FLERR, "Unknown pair_style lubricate/clm keyword: {} (usage: {})", key,
                  STYLE_USAGE);
     if (iarg + 1 >= narg)
@@ -396,6 +397,13 @@ void PairLubricateCLM::settings(int narg, char **arg)
         error->all(FLERR,
                    "Pair style lubricate/clm: resistance must be jo, normal, seed or poly, not {}",
                    val);
+    } else if (key == "gap") {
+      if (val == "floor")
+        gap_shift = false;
+      else if (val == "shift")
+        gap_shift = true;
+      else
+        error->all(FLERR, "Pair style lubricate/clm: gap must be floor or shift, not {}", val);
     } else if (key == "dashpot") {
       dashpot_time = number_arg(lmp, STYLE_NAME, "dashpot", val, STYLE_USAGE);
       if (dashpot_time <= 0.0)
@@ -724,7 +732,8 @@ void PairLubricateCLM::write_restart_settings(FILE *fp)
   // the third flag carries DASHPOT_FLAG when the dashpot time follows: files written before
   // the keyword existed read as before
   const int flags[3] = {static_cast<int>(resistance_set), static_cast<int>(pump_form),
-                        static_cast<int>(friction_rule) | (dashpot_time > 0.0 ? DASHPOT_FLAG : 0)};
+                        static_cast<int>(friction_rule) | (dashpot_time > 0.0 ? DASHPOT_FLAG : 0) |
+                            (gap_shift ? GAP_SHIFT_FLAG : 0)};
   fwrite(&eta, sizeof(double), 1, fp);
   fwrite(&hmin_factor, sizeof(double), 1, fp);
   fwrite(&hmax_factor, sizeof(double), 1, fp);
@@ -751,7 +760,8 @@ void PairLubricateCLM::read_restart_settings(FILE *fp)
   MPI_Bcast(flags, 3, MPI_INT, 0, world);
   resistance_set = static_cast<ResistanceSet>(flags[0]);
   pump_form = static_cast<PumpForm>(flags[1]);
-  friction_rule = static_cast<FrictionRule>(flags[2] & ~DASHPOT_FLAG);
+  gap_shift = (flags[2] & GAP_SHIFT_FLAG) != 0;
+  friction_rule = static_cast<FrictionRule>(flags[2] & ~(DASHPOT_FLAG | GAP_SHIFT_FLAG));
 }
 
 void PairLubricateCLM::write_restart(FILE *fp)
@@ -841,6 +851,7 @@ void PairLubricateCLM::print_settings(const std::string &law)
   if (stable_dt_contact < BIG) text += fmt::format(", limits 0.2 sqrt(m/kn) = {:.4g}", stable_dt_contact);
   if (eta > 0.0 && stable_dt_lube < BIG)
     text += fmt::format(" and m/(6 pi eta a_sq(h_min)) = {:.4g}", stable_dt_lube);
+  if (gap_shift) text += "; gap shifted by hmin (h_eff = h + hmin, LF_DEM's regularisation)";
   if (dashpot_time > 0.0)
     text += fmt::format("; comparison mode: LF_DEM's contact dashpot inside contacts, relaxation "
                         "time {} with length unit a = {} (the smallest radius)",

@@ -94,6 +94,7 @@ class PairLubricateCLM : public Pair {
   double hmin_factor, hmax_factor;   // gap floor and cut-off, in units of d_ij
   double dashpot_time;               // LF_DEM's contact.relaxation_time (keyword dashpot), 0: off
   double dashpot_length;             // its length unit a: the smallest radius (init_style())
+  bool gap_shift;                    // keyword gap shift: h_eff = h + h_min (LF_DEM), else the floor
   LubeCLM::ResistanceSet resistance_set;
   LubeCLM::PumpForm pump_form;
   LubeCLM::FrictionRule friction_rule;

@@ -108,7 +108,8 @@ PairLubricateCLM::lubrication(const LubeCLM::Separation &sep, double radi, doubl
                               const double wj[3], double drag, double spin) const
 {
   const double h = sep.r - radi - radj;
-  const double heff = std::max(h, g.hmin);
+  // the floor, or LF_DEM's shift (the floor inside contacts, where its gap is 0)
+  const double heff = gap_shift && h > 0.0 ? h + g.hmin : std::max(h, g.hmin);
   LubeCLM::Resistance res = LubeCLM::resistance(g.coeffs, heff);
   // LF_DEM's contact dashpot (the comparison mode) instead of the squeeze held at the floor
   if (h < 0.0 && g.dashpot > 0.0)
@@ -213,8 +214,9 @@ template <class Sink> void PairLubricateCLM::eval(int iifrom, int iito, Sink &si
     case ResistanceSet::JeffreyOnishi:
     case ResistanceSet::Normal:    // the same loops: its tangential coefficients are zero
       if (evflag) return eval_pairs<true, ResistanceSet::JeffreyOnishi>(iifrom, iito, sink);
-      // the batched loop has no dashpot: the comparison mode takes the scalar one
-      if (kernel == Kernel::Batched && dashpot_time <= 0.0) return eval_batched(iifrom, iito, sink);
+      // the batched loop has neither the dashpot nor the shift: the comparison mode takes the scalar one
+      if (kernel == Kernel::Batched && dashpot_time <= 0.0 && !gap_shift)
+        return eval_batched(iifrom, iito, sink);
       return eval_pairs<false, ResistanceSet::JeffreyOnishi>(iifrom, iito, sink);
     case ResistanceSet::Seed:
       return evflag ? eval_pairs<true, ResistanceSet::Seed>(iifrom, iito, sink)
