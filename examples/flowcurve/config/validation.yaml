@@ -4,7 +4,8 @@
 # varied alone around those defaults: the step (1/2, 1/4 of the point's; fix nve/sphere at
 # 5e-5, below its limit 5.5e-5), kn (a factor 3.16 either side of the rule's), N (500 to
 # 4000, one packing at 4000), h_max (0.05 to 0.5), h_min (1e-3, 1e-4), St (0.05 to 0.005).
-# Cost: see doc/validation.rst's header (study.py --config config/validation.yaml lists it).
+# Cost: 34 core-hours by the cost model (study.py --config config/validation.yaml lists it);
+# the measured core-hours go into doc/validation.rst's header.
 study: validation
 N: 1000
 strain: 5.0
