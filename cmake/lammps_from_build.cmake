@@ -8,8 +8,12 @@ if(NOT EXISTS "${LUBECLM_LAMMPS_BUILD_DIR}/CMakeCache.txt"
   message(FATAL_ERROR "LUBECLM_LAMMPS_BUILD_DIR=${LUBECLM_LAMMPS_BUILD_DIR} is not a finished "
                       "build folder of this project (no CMakeCache.txt or liblammps.so)")
 endif()
-load_cache(${LUBECLM_LAMMPS_BUILD_DIR} READ_WITH_PREFIX _main_ LAMMPS_SOURCE_DIR)
+load_cache(${LUBECLM_LAMMPS_BUILD_DIR} READ_WITH_PREFIX _main_ LAMMPS_SOURCE_DIR
+           LUBECLM_LAMMPS_PACKAGES)
 set(LAMMPS_SOURCE_DIR "${_main_LAMMPS_SOURCE_DIR}")
+# the packages that LAMMPS was built with: with OPENMP among them the /omp style is built and
+# tested here too (the sanitizers and the mutants see the threaded path)
+set(LUBECLM_LAMMPS_PACKAGES "${_main_LUBECLM_LAMMPS_PACKAGES}")
 message(STATUS "LAMMPS: build ${LUBECLM_LAMMPS_BUILD_DIR}, source ${LAMMPS_SOURCE_DIR}")
 
 find_package(MPI REQUIRED COMPONENTS CXX)

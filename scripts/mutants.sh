@@ -42,18 +42,31 @@ MUTANTS=(
   "dashpot-factor-half|$P/lubrication_law.h|return 4.0 * kn * relaxation_time /|return 2.0 * kn * relaxation_time /|dashpot: LF_DEM's normal dashpot at half its strength (relaxation in 2 t_r)"
   "dashpot-never-applied|$P/pair_lubricate_clm_eval.h|if (h < 0.0 && g.dashpot > 0.0)|if (h < -1.0 && g.dashpot > 0.0)|dashpot: the squeeze held at the floor inside contacts, the keyword ignored"
   "gap-shift-ignored|$P/pair_lubricate_clm_eval.h|const double heff = gap_shift && h > 0.0 ? h + g.hmin : std::max(h, g.hmin);|const double heff = std::max(h, g.hmin);|gap shift: the floor law, the keyword ignored"
+  "stress-runaway-limit-loose|$P/fix_deform_stress_clm.h|static constexpr double MAX_STEP_STRAIN = 0.01;|static constexpr double MAX_STEP_STRAIN = 0.5;|deform/stress/clm: a runaway rate stopped only at half a box per step (with the check removed a runaway hangs fix deform, so this is the mutant that a test can catch in time)"
+  "fabric-2d-as-3d|$P/compute_contacts_clm.cpp|const int dims = domain->dimension;|const int dims = 3;|contacts/clm: the 2d fabric made traceless with I/3 (A_zz = -1/3)"
+  "radius-zero-unchecked|$P/pair_lubricate_clm.cpp|if (!(radius[i] > 0.0))|if (false)|a radius-0 atom lubricated with h_min = 0"
+  "finite-check-blind|$P/finite_check.h|return sum == 0.0;|return true;|a non-finite force integrated to the end of the run (the per-step check sees nothing)"
+  "adapted-values-unchecked|$P/pair_lubricate_clm.cpp|if (!in_range)|if (false)|fix adapt may set kn < 0 (an attracting contact)"
+  "keyword-twice-allowed|$P/input_args.h|if (std::find(seen.begin(), seen.end(), key) != seen.end())|if (false)|a keyword given twice: the last value silently wins"
+  "file-set-twice-allowed|$P/clm_parameter_file.cpp|if (std::find(known.begin(), known.end(), set) != known.end())|if (false)|a parameter file with a set given twice read silently"
+  "file-value-strtod|$P/clm_parameter_file.cpp|utils::is_double(word) ? std::strtod(word.c_str(), nullptr) : NAN|std::strtod(word.c_str(), nullptr)|a parameter file's values read by strtod (hex floats accepted)"
+  "stress-group-ignored|$P/compute_stress_clm.cpp|if (!peratom && igroup != 0)|if (false)|stress/clm of a group reports the whole system's stress"
   "dashpot-not-restarted|$P/pair_lubricate_clm.cpp|if (dashpot_time > 0.0) fwrite(&dashpot_time, sizeof(double), 1, fp);|(void) 0;|dashpot: its time left out of restart files"
 )
 # the tests in this order, fastest first; a mutant's run stops at the first test that fails
-# (the one reported as catching it; later tests may catch it too)
-TESTS=(kernels pair_resistance lubrication_operator stress_split two_sphere stock_reference
-       computes errors parameter_file implicit_step implicit_step_physics invariants stress_control decomposition
-       nonaffine vcorr sheared_rotation)
+# (the one reported as catching it; later tests may catch it too). Every GoogleTest program
+# (the implicit step's long physics runs, 400 s, last), then the examples against their
+# reference logs (a ctest regex: all of them)
+TESTS=(kernels pair_resistance lubrication_operator stress_controller stress_split two_sphere
+       stock_reference computes errors parameter_file write_data implicit_step invariants
+       stress_control decomposition nonaffine vcorr sheared_rotation batched_kernel
+       implicit_step_physics 'example_.*')
 
 # their programs (and the plugin they load): only these are built in the scratch folder
 TARGETS=(lubricateclmplugin test_kernels test_pair_resistance test_lubrication_operator
-         stress_split two_sphere stock_reference computes errors parameter_file implicit_step
-         invariants stress_control decomposition nonaffine vcorr sheared_rotation)
+         test_stress_controller stress_split two_sphere stock_reference computes errors
+         parameter_file write_data implicit_step invariants stress_control decomposition nonaffine
+         vcorr sheared_rotation batched_kernel)
 
 want=("$@")
 tree=build-mutants/tree

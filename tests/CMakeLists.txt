@@ -51,6 +51,16 @@ function(lubeclm_lammps_test name ranks)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${LUBECLM_MPI_ENV}"
                        PROCESSORS ${ranks} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                        LABELS lammps TIMEOUT ${LUBECLM_LAMMPS_TIMEOUT})
+  lubeclm_no_unexpected_skip(${name})
+endfunction()
+
+# ctest counts a GoogleTest program whose tests were skipped as passed. The only skips the
+# tests make are for a LAMMPS without the OPENMP package (no /omp style, and they say so):
+# with that package built, a skip is a failure
+function(lubeclm_no_unexpected_skip)
+  if("OPENMP" IN_LIST LUBECLM_LAMMPS_PACKAGES)
+    set_tests_properties(${ARGN} PROPERTIES FAIL_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  endif()
 endfunction()
 
 lubeclm_lammps_test(two_sphere 1 test_two_sphere.cpp)
@@ -82,6 +92,7 @@ set_tests_properties(implicit_step implicit_step_physics PROPERTIES
                      ENVIRONMENT "${LUBECLM_MPI_ENV}" PROCESSORS 2
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} LABELS lammps
                      TIMEOUT ${LUBECLM_LAMMPS_TIMEOUT})
+lubeclm_no_unexpected_skip(implicit_step implicit_step_physics)
 lubeclm_lammps_test(batched_kernel 2 test_batched_kernel.cpp)
 
 add_subdirectory(model)

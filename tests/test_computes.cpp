@@ -255,6 +255,29 @@ TEST(ContactsCLM, SubGroupCountsOnlyItsContacts)
   }
 }
 
+// The same three spheres in 2d: the contact normals lie in the xy plane, so the fabric is
+// nn - I/2 there and A_zz = 0 (not the 3d -1/3)
+TEST(ContactsCLM, FabricIn2dIsTracelessInThePlane)
+{
+  std::string input = three_spheres(10.0);
+  const std::string box = "region box block -5 5 -5 5 -5 5";
+  ASSERT_NE(input.find(box), std::string::npos);
+  input.replace(input.find(box), box.size(), "dimension 2\nregion box block -5 5 -5 5 -0.5 0.5");
+  LammpsSession lmp;
+  lmp.run(input);
+  auto *v = (double *) lammps_extract_compute(lmp.handle(), "cc", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR);
+  ASSERT_NE(v, nullptr);
+  EXPECT_NEAR(v[0], 2.0 / 3.0, 1e-15);
+  EXPECT_NEAR(v[1], 2.0 / 3.0, 1e-15);
+  const double fl[6] = {0.25 - 0.5, 0.75 - 0.5, 0.0, c60 * s60, 0, 0};
+  const double fr[6] = {0.5, -0.5, 0.0, 0, 0, 0};
+  for (int k = 0; k < 6; k++) {
+    EXPECT_NEAR(v[5 + k], fl[k], 1e-12) << k;
+    EXPECT_NEAR(v[11 + k], fr[k], 1e-12) << k;
+    EXPECT_NEAR(v[17 + k], 0.5 * (fl[k] + fr[k]), 1e-12) << k;
+  }
+}
+
 TEST(StressCLM, ThreeSpheresExactContactStress)
 {
   const double lbox = 10.0;

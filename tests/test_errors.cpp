@@ -147,6 +147,42 @@ INSTANTIATE_TEST_SUITE_P(
                   "fix grow all adapt 1 atom diameter v_d\n",
                   "run 5", "larger than the largest radius 0.5 of type 1 when the run started "
                   "(fix adapt ... diameter?)"},
+        // numbers out of a double's range (refused by LAMMPS's own parser), values that are
+        // numbers but not usable, repeated keywords
+        ErrorCase{"eta_not_finite", two_spheres, "pair_style lubricate/clm 1e309",
+                  "Floating point number 1e309 in input script or data file is out of range"},
+        ErrorCase{"hmax_not_finite", two_spheres, "pair_style lubricate/clm 1.0 hmax -1e400",
+                  "Floating point number -1e400 in input script or data file is out of range"},
+        ErrorCase{"coeff_not_finite", two_spheres + ok_style, "pair_coeff * * 1e999 500 1 1",
+                  "Floating point number 1e999 in input script or data file is out of range"},
+        ErrorCase{"eta_overflows_resistance",
+                  two_spheres + "comm_modify vel yes\npair_style lubricate/clm 1e308\n"
+                  "pair_coeff * * 1000 500 1 1\n",
+                  "run 0",
+                  "the squeeze resistance at h_min of type pair 1 1 is not a finite number"},
+        ErrorCase{"keyword_twice", two_spheres, "pair_style lubricate/clm 1.0 hmax 0.05 hmax 0.1",
+                  "Pair style lubricate/clm: keyword hmax is given twice"},
+        ErrorCase{"coeff_words_not_a_file", two_spheres + ok_style,
+                  "pair_coeff * * stiff soft 1 1",
+                  "Pair coeff lubricate/clm: 'stiff' is neither a number (kn of pair_coeff I J kn "
+                  "kt mu F_CL) nor a parameter file"},
+        ErrorCase{"radius_zero",
+                  two_spheres + ok_style + "pair_coeff * * 1000 500 1 1\nset atom 2 diameter 0.0\n",
+                  "run 0", "atom 2 has radius 0: every atom needs a radius > 0"},
+        ErrorCase{"adapt_kn_negative",
+                  two_spheres + ok_style + "pair_coeff * * 1000 500 1 1\n"
+                  "fix integrate all nve/sphere\nvariable k equal -1000\n"
+                  "fix soften all adapt 1 pair lubricate/clm kn * * v_k\n",
+                  "run 1", "kn = -1000 of type pair 1 1 at step 0 must be finite and > 0 "
+                  "(fix adapt?)"},
+        ErrorCase{"adapt_eta_negative",
+                  two_spheres + ok_style + "pair_coeff * * 1000 500 1 1\n"
+                  "fix integrate all nve/sphere\nvariable e equal -1\n"
+                  "fix thin all adapt 1 pair lubricate/clm eta * * v_e\n",
+                  "run 1", "eta_f = -1 at step 0 must be finite and >= 0 (fix adapt?)"},
+        ErrorCase{"force_not_finite",
+                  two_spheres + ok_style + "pair_coeff * * 1000 500 1 1\nset atom 2 vx 1e308\n",
+                  "run 0", "has a non-finite force or torque at step 0"},
         ErrorCase{"deform_before_pair",
                   two_spheres + "change_box all triclinic\ncomm_modify vel yes\n"
                   "fix d all deform 1 xy erate 0.01 remap v\n",
@@ -168,6 +204,12 @@ INSTANTIATE_TEST_SUITE_P(
                   "pair_coeff * * 1000 500 1 1\ncompute s all stress/clm ke T\n"
                   "thermo_style custom step c_s[1]\nrun 0",
                   "could not find temperature compute ID T"},
+        ErrorCase{"stress_keyword_twice", two_spheres + ok_style,
+                  "compute s all stress/clm rate 1 rate 2",
+                  "Compute stress/clm: keyword rate is given twice"},
+        ErrorCase{"stress_of_a_group", two_spheres + ok_style + "group one id 1\n",
+                  "compute s one stress/clm",
+                  "Compute stress/clm: the global stress is the whole system's: use group all"},
         ErrorCase{"contacts_before_pair_style", two_spheres,
                   "compute c all contacts/clm\nthermo_style custom step c_c[1]\nrun 0",
                   "Compute contacts/clm requires pair_style lubricate/clm"}),

@@ -525,6 +525,12 @@ TEST(ImplicitStep, NamesWhatItNeeds)
       {box + "comm_modify vel yes\npair_style lubricate/clm 1.0 resistance poly\n"
              "pair_coeff * * 1000 500 1 1\nfix int all nve/sphere/clm\n",
        "run 0 post no", "does not support pair_style lubricate/clm resistance poly"},
+      {box + "comm_modify vel yes\npair_style hybrid/overlay lubricate/clm 1.0 zero 1.0\n"
+             "pair_coeff * * lubricate/clm 1000 500 1 1\npair_coeff * * zero\n"
+             "fix int all nve/sphere/clm\n",
+       "run 0 post no", "does not support pair_style hybrid: use pair_style lubricate/clm alone"},
+      {box, "fix bad all nve/sphere/clm tol 1e-5 tol 1e-6",
+       "Fix nve/sphere/clm: keyword tol is given twice"},
   };
   for (const Case &c : cases) {
     LammpsSession lmp(MPI_COMM_SELF);

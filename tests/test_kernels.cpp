@@ -4,12 +4,15 @@
 // forms, written independently of the kernel) and textbook limits.
 
 #include "contact_law.h"
+#include "finite_check.h"
 #include "lubrication_law.h"
 #include "jeffrey_onishi_reference.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 using namespace LubeCLM;
 using namespace JeffreyOnishiReference;
@@ -227,4 +230,27 @@ TEST(Contact, HoldAndReadOnlyModes)
   const ContactForce f = touch(c, FrictionRule::CLM, 2e-3, kept, vt, 1e-4, HistoryMode::ReadOnly);
   EXPECT_EQ(kept[1], 0.01);
   EXPECT_NEAR(std::fabs(f.ft[1]), 1.0, 1e-14);
+}
+
+// all_finite: one NaN, +inf or -inf anywhere in either array, at every position of lengths
+// that are and are not a multiple of its 8 lanes, is found; huge finite values are not
+TEST(FiniteCheck, FindsEveryNonFiniteValue)
+{
+  const double bad[3] = {std::numeric_limits<double>::quiet_NaN(),
+                         std::numeric_limits<double>::infinity(),
+                         -std::numeric_limits<double>::infinity()};
+  for (long n : {1L, 7L, 8L, 9L, 23L, 24L}) {
+    std::vector<double> a(n, 1.7e308), b(n, -1.7e308);
+    EXPECT_TRUE(all_finite(a.data(), b.data(), n)) << n;
+    for (long m = 0; m < n; m++)
+      for (double x : bad) {
+        a[m] = x;
+        EXPECT_FALSE(all_finite(a.data(), b.data(), n)) << n << " " << m << " " << x;
+        a[m] = 1.7e308;
+        b[m] = x;
+        EXPECT_FALSE(all_finite(a.data(), b.data(), n)) << n << " " << m << " " << x;
+        b[m] = -1.7e308;
+      }
+  }
+  EXPECT_TRUE(all_finite(nullptr, nullptr, 0));
 }

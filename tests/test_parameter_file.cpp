@@ -113,6 +113,16 @@ TEST_P(ParameterFileErrors, ClearMessage)
   {
     std::ofstream bad("bad_set.clm");
     bad << "# DATE: 2026-12-13 UNITS: lj\nshort 1.0 2.0 3.0\n";
+    // numbers strtod reads but a decimal parser must not, and a set given twice
+    std::ofstream nan_kn("nan_set.clm");
+    nan_kn << "# DATE: 2026-12-21 UNITS: lj\nsoft nan 1.0 1.0 1.0\n";
+    std::ofstream hex("hex_set.clm");
+    hex << "# DATE: 2026-12-21 UNITS: lj\nhexed 1000 0x1p8 1.0 1.0\n";
+    std::ofstream huge("huge_set.clm");
+    huge << "# DATE: 2026-12-21 UNITS: lj\nhuge 1000 500 1e999 1.0\n";
+    std::ofstream twice("twice_set.clm");
+    twice << "# DATE: 2026-12-21 UNITS: lj\nfirst 1000 500 1 1\nsecond 1000 500 1 1\n"
+             "second 2000 500 1 1\n";
   }
   LammpsSession lmp;
   lmp.run("units " + c.units + "\natom_style sphere\nregion box block -4 4 -4 4 -4 4\n"
@@ -128,7 +138,8 @@ INSTANTIATE_TEST_SUITE_P(
                   "no parameter set thick in " + param_file +
                       " (it has: viscous onset_st1 onset_st300)"},
         ErrorCase{"missing_file", "lj", "pair_coeff * * no_such.clm viscous",
-                  "cannot open lubricate/clm potential file no_such.clm"},
+                  "'no_such.clm' is neither a number (kn of pair_coeff I J kn kt mu F_CL) nor a "
+                  "parameter file found as given or in $LAMMPS_POTENTIALS"},
         ErrorCase{"missing_set_name", "lj", "pair_coeff * * " + param_file,
                   "pair_coeff I J file set [keyword value ...]"},
         ErrorCase{"keyword_without_value", "lj", "pair_coeff * * " + param_file + " viscous fcl",
@@ -140,5 +151,18 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"wrong_units", "real", "pair_coeff * * " + param_file + " viscous",
                   "requires lj units but real units are in use"},
         ErrorCase{"short_entry", "lj", "pair_coeff * * bad_set.clm short",
-                  "Incorrect format"}),
+                  "Incorrect format"},
+        ErrorCase{"nan_value", "lj", "pair_coeff * * nan_set.clm soft",
+                  "set soft in nan_set.clm: kn must be a finite decimal number, got 'nan'"},
+        ErrorCase{"hex_value", "lj", "pair_coeff * * hex_set.clm hexed",
+                  "set hexed in hex_set.clm: kt must be a finite decimal number, got '0x1p8'"},
+        ErrorCase{"other_set_twice", "lj", "pair_coeff * * twice_set.clm first",
+                  "set second appears twice in twice_set.clm"},
+        ErrorCase{"override_twice", "lj",
+                  "pair_coeff * * " + param_file + " viscous kn 1000 kn 2000",
+                  "Pair coeff lubricate/clm: keyword kn is given twice"},
+        ErrorCase{"override_not_finite", "lj", "pair_coeff * * " + param_file + " viscous fcl 1e999",
+                  "Floating point number 1e999 in input script or data file is out of range"},
+        ErrorCase{"file_value_out_of_range", "lj", "pair_coeff * * huge_set.clm huge",
+                  "set huge in huge_set.clm: mu must be a finite decimal number, got '1e999'"}),
     [](const ::testing::TestParamInfo<ErrorCase> &info) { return std::string(info.param.name); });

@@ -307,6 +307,25 @@ INSTANTIATE_TEST_SUITE_P(
                   "rate/min = 0.5 is above rate/max = 0.2"},
         ErrorCase{"rate_outside_bounds", "fix s all deform/stress/clm 1.0 rate 0.1 rate/max 0.05",
                   "|rate| = 0.1 is outside rate/min, rate/max"},
+        ErrorCase{"keyword_twice", "fix s all deform/stress/clm 1.0 rate 0.1 gain 20 gain 80",
+                  "Fix deform/stress/clm: keyword gain is given twice"},
+        // the two spheres are side by side along x: shear in xy never loads them, the target
+        // is out of reach and the rate grows until a step would shear by 0.01 (~step 500)
+        ErrorCase{"runaway_unreachable_target",
+                  "fix s all deform/stress/clm 1.0 rate 0.1\ntimestep 1e-3\nthermo 0\nrun 1000 post no",
+                  "Fix deform/stress/clm: the shear rate ran away to"},
+        // rate/max above the limit does not lift it: at rate/max 20 a step would shear by 0.02
+        ErrorCase{"runaway_below_rate_max",
+                  "fix s all deform/stress/clm 1.0 rate 0.1 rate/max 20\ntimestep 1e-3\nthermo 0\n"
+                  "run 1000 post no",
+                  "per step, above 0.01)"},
+        ErrorCase{"runaway_huge_gain",
+                  "fix s all deform/stress/clm 1.0 rate 0.1 gain 1e300\ntimestep 1e-3\nthermo 0\n"
+                  "run 10 post no",
+                  "at step 1 (a strain of"},
+        ErrorCase{"initial_rate_too_large",
+                  "fix s all deform/stress/clm 1.0 rate 100\ntimestep 1e-3\nrun 0 post no",
+                  "the shear rate ran away to 100 at step 0"},
         ErrorCase{"two_deforms",  // Domain::init refuses it first
                   "fix d all deform 1 xy erate 0.1 remap v\nfix s all deform/stress/clm 1.0 rate "
                   "0.1\nrun 0",

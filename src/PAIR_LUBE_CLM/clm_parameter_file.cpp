@@ -8,10 +8,18 @@
 #include "comm.h"
 #include "error.h"
 #include "potential_file_reader.h"
+#include "utils.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <vector>
 
 using namespace LAMMPS_NS;
+
+namespace {
+const char *const VALUE_NAMES[4] = {"kn", "kt", "mu", "F_CL"};
+}
 
 ClmParameterSet ClmParameterFile::read(const std::string &file, const std::string &name)
 {
@@ -31,12 +39,24 @@ ClmParameterSet ClmParameterFile::read(const std::string &file, const std::strin
           error->one(FLERR,
                      "Pair coeff lubricate/clm: set {} in {} needs 4 values kn kt mu F_CL, has {}",
                      set, file, values.count() - 1);
+        // a set given twice is an error whichever set is asked for: the file is ambiguous
+        if (std::find(known.begin(), known.end(), set) != known.end())
+          error->one(FLERR, "Pair coeff lubricate/clm: set {} appears twice in {}", set, file);
         known.push_back(set);
+        // decimal numbers only, as on the pair_coeff line (strtod would take nan, inf, 0x1p3)
+        double set_values[4];
+        for (int m = 0; m < 4; m++) {
+          const std::string word = values.next_string();
+          set_values[m] = utils::is_double(word) ? std::strtod(word.c_str(), nullptr) : NAN;
+          if (!std::isfinite(set_values[m]))
+            error->one(FLERR,
+                       "Pair coeff lubricate/clm: set {} in {}: {} must be a finite decimal "
+                       "number, got '{}'",
+                       set, file, VALUE_NAMES[m], word);
+        }
         if (set != name) continue;
-        if (buf[0] != 0.0)
-          error->one(FLERR, "Pair coeff lubricate/clm: set {} appears twice in {}", name, file);
         buf[0] = 1.0;
-        for (int m = 1; m < 5; m++) buf[m] = values.next_double();
+        for (int m = 0; m < 4; m++) buf[m + 1] = set_values[m];
       } catch (TokenizerException &e) {
         error->one(FLERR, "Pair coeff lubricate/clm: bad line in {}: {}", file, e.what());
       }

@@ -6,6 +6,7 @@
 #include "compute_contacts_clm.h"
 
 #include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "group.h"
@@ -36,12 +37,16 @@ struct ContactSums {
   }
 };
 
-// A = (1/N_c) sum n n - I/3 (traceless); zero for no contacts
-void fabric(const double count, const double *nn, double *out)
+// A = (1/N_c) sum n n - I/dims (traceless); in 2d the normals lie in the xy plane, so
+// I/2 there and A_zz = 0; zero for no contacts
+void fabric(const double count, const double *nn, const int dims, double *out)
 {
   for (int k = 0; k < 6; k++) out[k] = 0.0;
   if (count <= 0.0) return;
-  for (int k = 0; k < 6; k++) out[k] = nn[k] / count - (k < 3 ? 1.0 / 3.0 : 0.0);
+  for (int k = 0; k < 6; k++) {
+    const bool in_plane_diagonal = k < dims;
+    out[k] = nn[k] / count - (in_plane_diagonal ? 1.0 / dims : 0.0);
+  }
 }
 
 }    // namespace
@@ -138,9 +143,10 @@ void ComputeContactsCLM::compute_vector()
   vector[FRICTIONAL_FRACTION] = ncontacts > 0 ? total[1] / ncontacts : 0.0;
   vector[MEAN_OVERLAP] = ncontacts > 0 ? total[2] / ncontacts : 0.0;
   vector[MAX_OVERLAP] = max_all;
-  fabric(total[0], &total[3], &vector[FABRIC_FRICTIONLESS]);
-  fabric(total[1], &total[9], &vector[FABRIC_FRICTIONAL]);
+  const int dims = domain->dimension;
+  fabric(total[0], &total[3], dims, &vector[FABRIC_FRICTIONLESS]);
+  fabric(total[1], &total[9], dims, &vector[FABRIC_FRICTIONAL]);
   double nn_all[6];
   for (int k = 0; k < 6; k++) nn_all[k] = total[3 + k] + total[9 + k];
-  fabric(ncontacts, nn_all, &vector[FABRIC_ALL]);
+  fabric(ncontacts, nn_all, dims, &vector[FABRIC_ALL]);
 }

@@ -48,7 +48,14 @@ ComputeStressCLM::ComputeStressCLM(LAMMPS *lmp, int narg, char **arg) :
     pressflag = 1;
   }
   timeflag = 1;
+  // the global rows come from the pair's global virial, which has no groups
+  if (!peratom && igroup != 0)
+    error->all(FLERR,
+               "Compute stress/clm: the global stress is the whole system's: use group all (or "
+               "compute stress/clm/atom, summed over a group, for a part of it), not group {}",
+               arg[1]);
 
+  std::vector<std::string> seen;
   int iarg = 3;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -57,6 +64,7 @@ ComputeStressCLM::ComputeStressCLM(LAMMPS *lmp, int narg, char **arg) :
     // an unknown word first: a stray number is an extra argument, not a keyword without value
     if (key != "ke" && key != "rate")
       error->all(FLERR, "Unknown compute stress/clm keyword: {} (usage: {})", key, USAGE);
+    LubeCLM::require_once(lmp, "Compute stress/clm", seen, key);
     if (iarg + 1 >= narg)
       error->all(FLERR, "Illegal compute {} command: keyword {} needs a value", style, key);
     if (key == "ke") {

@@ -82,11 +82,13 @@ FixDeformStressCLM::FixDeformStressCLM(LAMMPS *lmp, int narg, char **arg,
   s.rate_max = std::numeric_limits<double>::max();
   double rate0 = 0.0;
 
+  std::vector<std::string> seen;
   int iarg = 4;
   while (iarg < narg) {
     const std::string key = arg[iarg];
     if (iarg + 1 >= narg)
       error->all(FLERR, "Illegal fix deform/stress/clm command: keyword {} needs a value", key);
+    LubeCLM::require_once(lmp, NAME, seen, key);
     const char *value = arg[iarg + 1];
     auto positive = [&](const char *what) {
       const double v = LubeCLM::number_arg(lmp, NAME, what, value, USAGE);
@@ -183,7 +185,27 @@ void FixDeformStressCLM::init()
   stress = modify->get_compute_by_id(id_stress);
   if (!stress) error->all(FLERR, "Fix deform/stress/clm: its compute {} was deleted", id_stress);
 
+  check_step_strain();
   domain->h_rate[5] = controller.rate * domain->yprd;
+}
+
+/* ----------------------------------------------------------------------
+   a target the flow cannot reach (spheres that never touch, a huge gain)
+   makes the multiplicative controller grow the rate without bound, and fix
+   deform then loops forever re-wrapping the tilt: stop with an error once a
+   step would shear the box by more than MAX_STEP_STRAIN, long before that
+------------------------------------------------------------------------- */
+
+void FixDeformStressCLM::check_step_strain()
+{
+  const double step_strain = std::fabs(controller.rate) * update->dt;
+  if (!(step_strain <= MAX_STEP_STRAIN))
+    error->all(FLERR,
+               "Fix deform/stress/clm: the shear rate ran away to {} at step {} (a strain of {} "
+               "per step, above {}): sigma_xy = {} is not reached (averaged {}); check that the "
+               "particles interact and the gain, or bound the rate with rate/max",
+               controller.rate, update->ntimestep, step_strain, MAX_STEP_STRAIN,
+               controller.settings.target, controller.sigma_avg);
 }
 
 void FixDeformStressCLM::setup(int /*vflag*/)
@@ -220,6 +242,7 @@ void FixDeformStressCLM::end_of_step()
   stress->compute_vector();
   sigma_now = stress->vector[1];
   controller.step(sigma_now, update->dt);
+  check_step_strain();
   domain->h_rate[5] = controller.rate * domain->yprd;
   stress->addstep(update->ntimestep + 1);
 }

@@ -37,6 +37,9 @@ class FixDeformStressCLM : public FixDeform {
 
  private:
   FixDeformStressCLM(class LAMMPS *, int, char **, std::vector<char *> deform_args);
+  // a larger shear in one step is a runaway controller, never a flow (an error)
+  static constexpr double MAX_STEP_STRAIN = 0.01;
+  void check_step_strain();
   LubeCLM::StressController controller;
   bool kinetic;           // include the kinetic stress (peculiar velocities)
   double sigma_now;       // stress measured in the last step

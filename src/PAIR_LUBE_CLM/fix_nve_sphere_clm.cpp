@@ -44,10 +44,12 @@ FixNVESphereCLM::FixNVESphereCLM(LAMMPS *lmp, int narg, char **arg) :
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Fix nve/sphere/clm requires atom style sphere (radius, rmass, omega, "
                       "torque)");
+  std::vector<std::string> seen;
   for (int iarg = 3; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
     if (key != "implicit" && key != "tol" && key != "maxiter")
       error->all(FLERR, "Unknown fix nve/sphere/clm keyword: {} (usage: {})", key, FIX_USAGE);
+    LubeCLM::require_once(lmp, FIX_NAME, seen, key);
     if (iarg + 1 >= narg)
       error->all(FLERR, "Illegal fix nve/sphere/clm command: keyword {} needs a value", key);
     const std::string value = arg[iarg + 1];

@@ -5,7 +5,8 @@
    Numeric command arguments whose errors name the argument and the usage:
    utils::numeric() alone says only "Expected floating point parameter
    instead of 'x'", which does not tell a user which of six numbers, or that
-   a keyword came where a number belongs.
+   a keyword came where a number belongs. (utils::numeric itself refuses a
+   number out of a double's range, 1e309.)
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_LUBECLM_INPUT_ARGS_H
@@ -15,7 +16,9 @@
 #include "lammps.h"
 #include "utils.h"
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 namespace LubeCLM {
 
@@ -36,6 +39,15 @@ inline int integer_arg(LAMMPS_NS::LAMMPS *lmp, const std::string &command, const
     lmp->error->all(FLERR, "{}: {} must be an integer, got '{}' (usage: {})", command, name, value,
                     usage);
   return LAMMPS_NS::utils::inumeric(FLERR, value, false, lmp);
+}
+
+// a keyword given twice would silently keep its last value: an error instead
+inline void require_once(LAMMPS_NS::LAMMPS *lmp, const std::string &command,
+                         std::vector<std::string> &seen, const std::string &key)
+{
+  if (std::find(seen.begin(), seen.end(), key) != seen.end())
+    lmp->error->all(FLERR, "{}: keyword {} is given twice", command, key);
+  seen.push_back(key);
 }
 
 }    // namespace LubeCLM

@@ -6,6 +6,7 @@
 #include "pair_lubricate_clm.h"
 #include "pair_lubricate_clm_eval.h"
 #include "clm_parameter_file.h"
+#include "finite_check.h"
 #include "input_args.h"
 
 #include "atom.h"
@@ -198,6 +199,7 @@ void PairLubricateCLM::compute(int eflag, int vflag)
   reserve_packed();
   pack_atoms(0, atom->nlocal + atom->nghost);
   check_radii();
+  check_coefficients();
   SerialSink sink;
   sink.set_arrays(atom->f, atom->torque);
   sink.pairs = pairs_wanted ? &recorded_pairs[0] : nullptr;
@@ -205,6 +207,7 @@ void PairLubricateCLM::compute(int eflag, int vflag)
   eval(0, list->inum, sink);
   if (sink.deep_overlap) overlap_seen = true;
   warn_overlaps();
+  check_finite_forces();
 }
 
 /* ----------------------------------------------------------------------
@@ -238,7 +241,14 @@ void PairLubricateCLM::check_radii()
 {
   const double *radius = atom->radius;
   const int *type = atom->type;
-  for (int i = 0; i < atom->nlocal; i++)
+  for (int i = 0; i < atom->nlocal; i++) {
+    // a point particle has no gap floor (h_min = 0): its lubrication would divide by zero
+    if (!(radius[i] > 0.0))
+      error->one(FLERR,
+                 "Pair style lubricate/clm: atom {} has radius {}: every atom needs a radius > 0 "
+                 "(set its diameter, or leave it out of the pair with a separate atom type and "
+                 "pair_style hybrid/overlay)",
+                 atom->tag[i], radius[i]);
     if (radius[i] > maxrad[type[i]])
       error->one(FLERR,
                  "Pair style lubricate/clm: atom {} has radius {}, larger than the largest "
@@ -246,6 +256,59 @@ void PairLubricateCLM::check_radii()
                  "lubrication cut-offs are set at the start of a run; grow spheres between "
                  "runs (run N, then run again)",
                  atom->tag[i], radius[i], maxrad[type[i]], type[i]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   fix adapt changes eta_f and the coefficients through extract() after
+   pair_coeff checked them: checked again each step (ntypes^2 numbers), so
+   that kn = -1000 (an attracting contact) or eta_f = -1 stops the run
+------------------------------------------------------------------------- */
+
+void PairLubricateCLM::check_coefficients() const
+{
+  if (!(eta >= 0.0 && std::isfinite(eta)))
+    error->all(FLERR, "Pair style lubricate/clm: eta_f = {} at step {} must be finite and >= 0 "
+               "(fix adapt?)", eta, update->ntimestep);
+  const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) {
+      if (!setflag[i][j]) continue;
+      const double value[4] = {kn[i][j], kt[i][j], mu[i][j], fcl[i][j]};
+      const char *names[4] = {"kn", "kt", "mu", "F_CL"};
+      for (int m = 0; m < 4; m++) {
+        const bool in_range = (m == 0 ? value[m] > 0.0 : value[m] >= 0.0) && std::isfinite(value[m]);
+        if (!in_range)
+          error->all(FLERR,
+                     "Pair style lubricate/clm: {} = {} of type pair {} {} at step {} must be "
+                     "finite and {} (fix adapt?)",
+                     names[m], value[m], i, j, update->ntimestep, m == 0 ? "> 0" : ">= 0");
+      }
+    }
+}
+
+/* ----------------------------------------------------------------------
+   LAMMPS integrates a NaN or infinite force without complaint, to the end
+   of the run: stop at the first one, naming the atom. One pass over the
+   forces per step (with newton on, the ghosts' parts too)
+------------------------------------------------------------------------- */
+
+void PairLubricateCLM::check_finite_forces() const
+{
+  const int n = atom->nlocal + (force->newton_pair ? atom->nghost : 0);
+  const double *const *f = atom->f;
+  const double *const *torque = atom->torque;
+  // LAMMPS stores per-atom arrays in one block: a pass over 3n values (1.2 us for 1300
+  // atoms, 0.3 % of a step of N 1000), and the slow search only when it fails
+  if (n == 0 || all_finite(f[0], torque[0], 3L * n)) return;
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < 3; k++)
+      if (!std::isfinite(f[i][k]) || !std::isfinite(torque[i][k]))
+        error->one(FLERR,
+                   "Pair style lubricate/clm: atom {} has a non-finite force or torque at step {} "
+                   "(force {} {} {}, torque {} {} {}): check the velocities and coefficients",
+                   atom->tag[i], update->ntimestep, f[i][0], f[i][1], f[i][2], torque[i][0],
+                   torque[i][1], torque[i][2]);
 }
 
 /* ----------------------------------------------------------------------
@@ -354,6 +417,7 @@ void PairLubricateCLM::settings(int narg, char **arg)
   gap_shift = false;
 
   bool pump_given = false;
+  std::vector<std::string> seen;
   int iarg = 1;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -362,6 +426,7 @@ void PairLubricateCLM::settings(int narg, char **arg)
         key != "kernel" && key != "dashpot" && key != "gap")
       error->all(FLERR, "Unknown pair_style lubricate/clm keyword: {} (usage: {})", key,
                  STYLE_USAGE);
+    require_once(lmp, STYLE_NAME, seen, key);
     if (iarg + 1 >= narg)
       error->all(FLERR, "Illegal pair_style lubricate/clm command: keyword {} needs a value", key);
     const std::string val = arg[iarg + 1];
@@ -470,18 +535,26 @@ void PairLubricateCLM::coeff(int narg, char **arg)
                  "Incorrect args for pair coefficients: pair_coeff I J file set [keyword value ...] "
                  "for lubricate/clm, got {} arguments",
                  narg);
+    // "pair_coeff * * stiff soft 1 1" is a mistyped numeric form more often than a file
+    if (utils::get_potential_file_path(arg[2]).empty())
+      error->all(FLERR,
+                 "Pair coeff lubricate/clm: '{}' is neither a number (kn of pair_coeff I J kn kt "
+                 "mu F_CL) nor a parameter file found as given or in $LAMMPS_POTENTIALS",
+                 arg[2]);
     const ClmParameterSet set = ClmParameterFile(lmp).read(arg[2], arg[3]);
     value[0] = set.kn;
     value[1] = set.kt;
     value[2] = set.mu;
     value[3] = set.fcl;
     const char *keys[4] = {"kn", "kt", "mu", "fcl"};
+    std::vector<std::string> seen;
     for (int iarg = 4; iarg < narg; iarg += 2) {
       int m = 0;
       while (m < 4 && strcmp(arg[iarg], keys[m]) != 0) m++;
       if (m == 4)
         error->all(FLERR, "Unknown pair_coeff lubricate/clm keyword {} (kn, kt, mu or fcl)",
                    arg[iarg]);
+      require_once(lmp, COEFF_NAME, seen, arg[iarg]);
       value[m] = number_arg(lmp, COEFF_NAME, keys[m], arg[iarg + 1],
                             "pair_coeff I J file set [kn|kt|mu|fcl value ...]");
     }
@@ -662,6 +735,12 @@ void PairLubricateCLM::check_timestep()
               dashpot_time > 0.0
                   ? dashpot_squeeze(g.coeffs, dashpot_factor(kn[i][j], dashpot_time, eta, dashpot_length))
                   : 0.0);
+      // eta_f 1e308 passes as a number, but 6 pi eta_f a^2/h_min overflows
+      if (!std::isfinite(drag))
+        error->all(FLERR,
+                   "Pair style lubricate/clm: the squeeze resistance at h_min of type pair {} {} "
+                   "is not a finite number (eta_f = {}): use a viscosity in range",
+                   i, j, eta);
       const double lube_dt = m / (force->ftm2v * drag);
       // fix nve/sphere/clm takes the squeeze resistance implicitly: no limit then
       if (dt_now > DENSE_LUBE_FRACTION * lube_dt && !implicit && comm->me == 0)

@@ -162,6 +162,8 @@ class PairLubricateCLM : public Pair {
   double recorded_pairs_memory() const;
   // radii are checked against maxrad every step: the cut-offs are set at init
   void check_radii();
+  void check_coefficients() const;
+  void check_finite_forces() const;
 
   void allocate();
   void clear_virial_parts();

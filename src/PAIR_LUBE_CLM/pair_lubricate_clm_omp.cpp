@@ -86,6 +86,7 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
   clear_recorded_pairs(comm->nthreads);
   reserve_packed();
   check_radii();
+  check_coefficients();
 
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = comm->nthreads;
@@ -132,6 +133,7 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
     if (deep[t]) overlap_seen = true;
   }
   warn_overlaps();
+  check_finite_forces();
 }
 
 double PairLubricateCLMOMP::memory_usage()
