@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-only
 // fix nve/sphere/clm, the implicit lubrication step, inside LAMMPS:
 // - its self resistance output against the analytic Jeffrey & Onishi X11A and Y11A;
+// - one step of two and three spheres along oblique normals against a dense solve by hand;
 // - a driven approach against the quasi-static solution at a step far beyond the explicit
 //   limit (where nve/sphere fails, the control);
 // - linear momentum of a sheared frictional packing over strain 1 (y and z to round-off, x
@@ -20,6 +21,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -96,6 +98,140 @@ TEST(ImplicitStep, SelfResistanceIsTheJeffreyOnishiSum)
     lmp.run("variable ratio equal f_int");
     const double expected = 0.005 * (xx + yy + zz) / m1;
     EXPECT_NEAR(lmp.variable("ratio"), expected, 1e-9 * expected) << part;
+  }
+}
+
+// One step of the scheme written out by hand for equal spheres (a = 0.5, m = 4/3 pi a^3) with
+// the squeeze alone (pair resistance normal): each pair (i, j) at unit normal n and resistance
+// c = 6 pi eta a X11A(1, h/a) adds c (e_i - e_j)(e_i - e_j)^T (x) n n to R and -c n n.(v_i - v_j)
+// to the force of i. The fix's scheme: dU = (M + dt R)^-1 dt F from the forces at the start
+// (its setup), v(1/2) = v + dU/2, x(1) = x + dt v(1/2), forces at x(1), v(1/2); dU' the same
+// solve there, v(1) = v(1/2) + dU'/2. The 3N x 3N systems are solved here densely (Gaussian
+// elimination with pivoting), independent of the fix's conjugate gradients.
+struct HandSpheres {
+  std::vector<std::array<double, 3>> x, v;
+};
+
+std::vector<double> dense_solve(std::vector<std::vector<double>> A, std::vector<double> b)
+{
+  const size_t n = b.size();
+  for (size_t c = 0; c < n; c++) {
+    size_t pivot = c;
+    for (size_t r = c + 1; r < n; r++)
+      if (std::fabs(A[r][c]) > std::fabs(A[pivot][c])) pivot = r;
+    std::swap(A[c], A[pivot]);
+    std::swap(b[c], b[pivot]);
+    for (size_t r = c + 1; r < n; r++) {
+      const double factor = A[r][c] / A[c][c];
+      for (size_t k = c; k < n; k++) A[r][k] -= factor * A[c][k];
+      b[r] -= factor * b[c];
+    }
+  }
+  std::vector<double> out(n);
+  for (size_t c = n; c-- > 0;) {
+    double sum = b[c];
+    for (size_t k = c + 1; k < n; k++) sum -= A[c][k] * out[k];
+    out[c] = sum / A[c][c];
+  }
+  return out;
+}
+
+// the kick dU of the state s, for the pairs within the lubrication range h_max = 0.05 a
+std::vector<double> hand_kick(const HandSpheres &s, double dt, double eta, double a, double mass)
+{
+  const size_t n = s.x.size();
+  std::vector<std::vector<double>> A(3 * n, std::vector<double>(3 * n, 0.0));
+  std::vector<double> rhs(3 * n, 0.0);
+  for (size_t k = 0; k < 3 * n; k++) A[k][k] = mass;
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = i + 1; j < n; j++) {
+      double d[3], r = 0.0;
+      for (int k = 0; k < 3; k++) {
+        d[k] = s.x[i][k] - s.x[j][k];
+        r += d[k] * d[k];
+      }
+      r = std::sqrt(r);
+      const double h = r - 2 * a;
+      if (h >= 0.05 * a) continue;
+      const double c = 6 * PI * eta * a * X11A(1.0, h / a);
+      double nrm[3], w = 0.0;
+      for (int k = 0; k < 3; k++) {
+        nrm[k] = d[k] / r;
+        w += nrm[k] * (s.v[i][k] - s.v[j][k]);
+      }
+      for (int k = 0; k < 3; k++) {
+        rhs[3 * i + k] -= dt * c * w * nrm[k];
+        rhs[3 * j + k] += dt * c * w * nrm[k];
+        for (int l = 0; l < 3; l++) {
+          const double block = dt * c * nrm[k] * nrm[l];
+          A[3 * i + k][3 * i + l] += block;
+          A[3 * j + k][3 * j + l] += block;
+          A[3 * i + k][3 * j + l] -= block;
+          A[3 * j + k][3 * i + l] -= block;
+        }
+      }
+    }
+  return dense_solve(A, rhs);
+}
+
+TEST(ImplicitStep, ObliqueStepsEqualADenseHandSolve)
+{
+  if (!is_rank0()) return;
+  // dt 2.4 times m/c of the closest pair (c = 126 at h = 0.01): past the explicit limit
+  const double a = 0.5, eta = 1.0, dt = 1e-2, mass = 4.0 / 3.0 * PI * a * a * a;
+  // two spheres along an oblique normal, then a third touching the first along another; the
+  // pair 2-3 is beyond the lubrication range
+  const double n12[3] = {1.0 / 3, 2.0 / 3, 2.0 / 3}, n13[3] = {-2.0 / 7, 3.0 / 7, -6.0 / 7};
+  HandSpheres three;
+  three.x = {{0.0, 0.0, 0.0}, {0, 0, 0}, {0, 0, 0}};
+  for (int k = 0; k < 3; k++) {
+    three.x[1][k] = (1.0 + 0.01) * n12[k];
+    three.x[2][k] = (1.0 + 0.015) * n13[k];
+  }
+  three.v = {{0.3, -0.2, 0.1}, {-0.1, 0.25, -0.3}, {0.2, 0.1, 0.4}};
+  for (const size_t count : {size_t(2), size_t(3)}) {
+    HandSpheres s{{three.x.begin(), three.x.begin() + count}, {three.v.begin(), three.v.begin() + count}};
+    // the fix's step, by hand
+    const std::vector<double> kick0 = hand_kick(s, dt, eta, a, mass);
+    HandSpheres half = s;
+    for (size_t i = 0; i < count; i++)
+      for (int k = 0; k < 3; k++) {
+        half.v[i][k] += 0.5 * kick0[3 * i + k];
+        half.x[i][k] += dt * half.v[i][k];
+      }
+    const std::vector<double> kick1 = hand_kick(half, dt, eta, a, mass);
+    std::vector<double> v1(3 * count), x1(3 * count);
+    for (size_t i = 0; i < count; i++)
+      for (int k = 0; k < 3; k++) {
+        v1[3 * i + k] = half.v[i][k] + 0.5 * kick1[3 * i + k];
+        x1[3 * i + k] = half.x[i][k];
+      }
+    // and LAMMPS's
+    for (const std::string part : {"normal", "full"}) {
+      LammpsSession lmp(MPI_COMM_SELF);
+      std::ostringstream in;
+      in.precision(17);
+      in << "units lj\natom_style sphere\natom_modify map array\nboundary p p p\n"
+            "region box block -6 6 -6 6 -6 6\ncreate_box 1 box\n";
+      for (size_t i = 0; i < count; i++)
+        in << "create_atoms 1 single " << s.x[i][0] << " " << s.x[i][1] << " " << s.x[i][2] << "\n";
+      in << "set group all density 1.0\ncomm_modify vel yes\nneighbor 0.5 bin\n";
+      for (size_t i = 0; i < count; i++)
+        in << "set atom " << i + 1 << " vx " << s.v[i][0] << " vy " << s.v[i][1] << " vz "
+           << s.v[i][2] << "\n";
+      in << "pair_style lubricate/clm " << eta << " resistance normal\n"
+            "pair_coeff * * 1000 500 0.0 1.0\nfix int all nve/sphere/clm implicit " << part
+         << " tol 1e-14 maxiter 100\ntimestep " << dt << "\nthermo 0\nrun 1 post no";
+      lmp.run(in.str());
+      const std::vector<double> x = lmp.gather("x", 3), v = lmp.gather("v", 3);
+      double vscale = 0.0;
+      for (size_t k = 0; k < 3 * count; k++) vscale = std::max(vscale, std::fabs(v1[k] - s.v[k / 3][k % 3]));
+      ASSERT_GT(vscale, 1e-3) << "the step must change the velocities";
+      for (size_t k = 0; k < 3 * count; k++) {
+        EXPECT_NEAR(v[k], v1[k], 1e-10 * vscale) << count << " spheres, " << part << ", " << k;
+        EXPECT_NEAR(x[k], x1[k], 1e-13) << count << " spheres, " << part << ", " << k;
+      }
+    }
   }
 }
 
