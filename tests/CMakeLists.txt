@@ -216,6 +216,13 @@ endif()
 add_test(NAME packaging_error_tables
          COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_error_tables.py
                  ${PROJECT_SOURCE_DIR} ${LAMMPS_SOURCE_DIR})
+# every keyword of a command page has its row (and test) in doc/robustness.rst's option table
+add_test(NAME packaging_option_table
+         COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_option_table.py
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME packaging_option_table_selftest
+         COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_option_table.py
+                 --self-test)
 
 # every source file has its SPDX line; install-deps.sh installs every program the scripts call
 add_test(NAME packaging_spdx
@@ -234,7 +241,8 @@ add_test(NAME packaging_script_tools
 add_test(NAME packaging_sampling
          COMMAND ${LUBECLM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_sampling.py --self-test
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(packaging_error_tables packaging_spdx packaging_python_scripts
+set_tests_properties(packaging_error_tables packaging_option_table packaging_option_table_selftest
+                     packaging_spdx packaging_python_scripts
                      packaging_install_deps packaging_script_tools packaging_sampling
                      PROPERTIES LABELS install TIMEOUT 300)
 
