@@ -173,6 +173,8 @@ TEST(StressCLM, KineticPartEqualsComputePressureKinetic)
     EXPECT_NEAR(rows[KINETIC][k], pt[k] - pp[k], 1e-12 * scale) << k;
     EXPECT_NEAR(rows[TOTAL][k], pt[k], 1e-12 * scale) << k;
   }
+  // the kinetic tensor m v v is symmetric: its antisymmetric columns 7-9 are 0
+  for (int k = 6; k < 9; k++) EXPECT_EQ(rows[KINETIC][k], 0.0) << k;
 }
 
 // ------------------------------------------------------------ hand-built

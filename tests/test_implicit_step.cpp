@@ -631,10 +631,13 @@ TEST(ImplicitStep, ReportsItsSolvesAndStopsWhenOneFails)
   LammpsSession lmp(MPI_COMM_SELF);
   lmp.run(start_of("on") + model_of("lubricate/clm") + SHEAR + "run 50 post no");
   lmp.run("variable it equal f_integrate[1]\nvariable res equal f_integrate[2]\n"
-          "variable mean equal f_integrate[3]\nvariable most equal f_integrate[4]");
+          "variable mean equal f_integrate[3]\nvariable most equal f_integrate[4]\n"
+          "variable fifth equal f_integrate[5]\nvariable scalar equal f_integrate");
   EXPECT_GE(lmp.variable("it"), 1.0);
   EXPECT_LT(lmp.variable("res"), 1e-5);    // the default tol
   EXPECT_GE(lmp.variable("most"), lmp.variable("mean"));
+  EXPECT_GT(lmp.variable("scalar"), 0.0);
+  EXPECT_EQ(lmp.variable("fifth"), lmp.variable("scalar"));    // vector 5 is the scalar
   const std::string err = lmp.error_of(
       "unfix integrate\nfix integrate all nve/sphere/clm tol 1e-14 maxiter 1\nrun 5 post no");
   EXPECT_NE(err.find("the implicit lubrication solve did not converge"), std::string::npos)

@@ -63,6 +63,15 @@ TEST(ParameterFile, OverrideReplacesOneValue)
                    sheared("pair_coeff * * 1.0e5 2.857142857e4 0.5 2.5"));
 }
 
+// kn and kt replaced: the run of the numeric form with those two values typed in (and a run
+// that differs from the set's own, so that the replacement is not a no-op)
+TEST(ParameterFile, OverrideReplacesKnAndKt)
+{
+  const ShearedState replaced = sheared("pair_coeff * * " + param_file + " viscous kn 2.0e5 kt 1.0e4");
+  expect_identical(replaced, sheared("pair_coeff * * 2.0e5 1.0e4 1.0 0.2356194490"));
+  EXPECT_NE(replaced.f, sheared("pair_coeff * * " + param_file + " viscous").f);
+}
+
 TEST(ParameterFile, FoundThroughLammpsPotentials)
 {
   // a bare name: not in the working directory, so LAMMPS must search $LAMMPS_POTENTIALS
