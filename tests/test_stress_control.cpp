@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-only
 // fix deform/stress/clm in LAMMPS (run under mpirun -np 2):
 //   Lees-Edwards images exact while the rate changes every step (and through
-//   a box flip), the Newtonian check against rate control, restart
-//   continuation, and every documented error.
+//   a box flip), the Newtonian check against rate control, the bounds and the stress average
+//   against the controller's law written out by hand, restart continuation, and every
+//   documented error.
 
 #include "lammps_session.h"
 
@@ -12,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -240,6 +242,54 @@ TEST(StressControl, RestartContinuesExactly)
   EXPECT_LT(max_relative_difference(v1, v0), 1e-10);
   EXPECT_LT(max_relative_difference(f1, f0), 1e-10);
   EXPECT_LT(max_relative_difference(state1, state0), 1e-10);
+}
+
+// The controller in a run, against its law written out here (doc/fix_deform_stress_clm.rst):
+// each step d_gamma = |gdot| dt, sigma_bar += (1 - exp(-d_gamma/gamma_a)) (sigma - sigma_bar)
+// from sigma_bar = the target, |gdot| *= exp(k d_gamma (1 - sigma_bar/target)), clipped to
+// [rate/min, rate/max]. Two spheres held (no integrator) overlapping by delta along
+// (1, -1, 0)/sqrt2: sigma_xy = r kn delta / (2 V) at every step. A target below it drives the
+// rate down to rate/min, one above it up to rate/max: both bounds are reached and held, and
+// the rate and vector 3 (sigma_bar) end on the hand values.
+TEST(StressControl, BoundsAndStressAverageFollowTheLawInARun)
+{
+  const double kn = 1.0e4, delta = 0.01, r = 1.0 - delta, volume = 216.0, dt = 1e-3;
+  const double sigma = r * kn * delta / (2.0 * volume);
+  const double gain = 20.0, average = 0.0125, rate0 = 0.1;
+  struct Case {
+    double target;
+    std::string bound;
+    double rmin, rmax;
+  };
+  for (const Case &c : {Case{1e-3, "rate/min 0.01", 0.01, 1e300}, Case{10.0, "rate/max 0.2", 0.0, 0.2}}) {
+    SCOPED_TRACE(c.bound);
+    double rate = rate0, bar = c.target;
+    bool clipped = false;
+    for (int n = 0; n < 1000; n++) {
+      const double dgamma = std::fabs(rate) * dt;
+      bar += -std::expm1(-dgamma / average) * (sigma - bar);
+      const double magnitude = std::fabs(rate) * std::exp(gain * dgamma * (1.0 - bar / c.target));
+      rate = std::min(std::max(magnitude, c.rmin), c.rmax);
+      clipped = clipped || rate != magnitude;
+    }
+    ASSERT_TRUE(clipped) << "the bound must be reached";
+    LammpsSession lmp;
+    char buf[512];
+    std::snprintf(buf, sizeof(buf),
+                  "units lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+                  "region box prism 0 6 0 6 0 6 0 0 0\ncreate_box 1 box\n"
+                  "create_atoms 1 single 2 3 3\ncreate_atoms 1 single %.17g %.17g 3\n"
+                  "set group all diameter 1.0\nset group all density 1.0\nneighbor 0.3 bin\n"
+                  "pair_style lubricate/clm 0.0\npair_coeff * * %.17g 0.0 0.0 0.0\n"
+                  "fix s all deform/stress/clm %.17g rate %.17g %s\ntimestep %.17g\nthermo 0\n"
+                  "run 1000 post no",
+                  2.0 + r / std::sqrt(2.0), 3.0 - r / std::sqrt(2.0), kn, c.target, rate0,
+                  c.bound.c_str(), dt);
+    lmp.run(buf);
+    EXPECT_NEAR(fix_vector(lmp, "s", 1), sigma, 1e-12 * sigma);    // the stress held
+    EXPECT_NEAR(fix_vector(lmp, "s", 0), rate, 1e-12 * rate);
+    EXPECT_NEAR(fix_vector(lmp, "s", 2), bar, 1e-10 * std::fabs(bar));
+  }
 }
 
 // ---- errors -------------------------------------------------------------
