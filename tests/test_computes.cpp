@@ -280,6 +280,42 @@ TEST(ContactsCLM, FabricIn2dIsTracelessInThePlane)
   }
 }
 
+// stress/clm/atom on a sub-group: the atoms outside it get zeros, the one inside its own
+// half of the contact virial (the same as on group all)
+TEST(StressCLM, PerAtomZerosOutsideItsGroup)
+{
+  std::string input = three_spheres(10.0);
+  input.replace(input.find("thermo_style"), 0,
+                "compute pa sub stress/clm/atom\ncompute pall all stress/clm/atom\n");
+  LammpsSession lmp;
+  lmp.run(input);
+  const std::vector<double> sub = lmp.gather_output("c_pa", 18), all = lmp.gather_output("c_pall", 18);
+  for (int k = 0; k < 18; k++) {
+    EXPECT_EQ(sub[2 * 18 + k], 0.0) << "atom 3, column " << k + 1;    // not in {1, 2}
+    EXPECT_EQ(sub[k], all[k]) << "atom 1, column " << k + 1;
+    EXPECT_EQ(sub[18 + k], all[18 + k]) << "atom 2, column " << k + 1;
+  }
+  EXPECT_NE(all[2 * 18 + 6], 0.0);    // atom 3 has a contact virial on group all
+}
+
+// eta_r = sigma_xy / (eta_f gdot) with the viscosity fix adapt set, not the pair_style's
+TEST(StressCLM, RelativeViscosityUsesTheAdaptedViscosity)
+{
+  LammpsSession lmp;
+  lmp.run("units lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+          "region box block 0 6 0 6 0 6\ncreate_box 1 box\ncreate_atoms 1 single 2 3 3\n"
+          "create_atoms 1 single 2.7 2.3 3\nset group all diameter 1.0\nset group all density 1.0\n"
+          "neighbor 0.3 bin\npair_style lubricate/clm 1.0\npair_coeff * * 1e4 0.0 0.0 0.0\n"
+          "fix integrate all nve/sphere\nvariable e equal 2.5\n"
+          "fix thick all adapt 1 pair lubricate/clm eta * * v_e\n"
+          "compute s all stress/clm rate 0.2\nthermo_style custom step c_s[2] c_s[3]\n"
+          "run 1 post no");
+  auto *v = (double *) lammps_extract_compute(lmp.handle(), "s", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR);
+  ASSERT_NE(v, nullptr);
+  ASSERT_GT(std::fabs(v[1]), 1e-6);
+  EXPECT_NEAR(v[2], v[1] / (2.5 * 0.2), 1e-12 * std::fabs(v[2]));
+}
+
 TEST(StressCLM, ThreeSpheresExactContactStress)
 {
   const double lbox = 10.0;
