@@ -172,6 +172,28 @@ TEST(Nonaffine, KnownFluctuationUnderShear)
   EXPECT_NEAR(fix_vector(lmp, "na", 3), gdot * t, 1e-12);
 }
 
+// The default window 0 keeps no window averages (columns 4-6 stay 0 while columns 1-3 grow),
+// and atoms outside the group get zeros in every column, with the group mean taken over the
+// group alone (the odd atoms all move by -w: no non-affine motion relative to their mean)
+TEST(Nonaffine, DefaultWindowAndAtomsOutsideTheGroup)
+{
+  LammpsSession lmp;
+  lmp.run(free_spheres + "variable wy atom 0.5*(1-2*(id%2))\n"
+          "velocity all set 0.0 v_wy 0.0 units box\nfix integrate all nve/sphere\n"
+          "variable odd atom id%2\ngroup odd variable odd\n"
+          "fix na all nonaffine/clm\nfix nodd odd nonaffine/clm\nrun 100 post no");
+  const std::vector<double> all = lmp.gather_output("f_na", COLUMNS);
+  const std::vector<double> odd = lmp.gather_output("f_nodd", COLUMNS);
+  for (long i = 0; i < lmp.natoms(); i++) {
+    EXPECT_NEAR(std::fabs(all[i * COLUMNS + 1]), 0.5 * 100 * dt, 1e-12) << i;
+    for (int k = 3; k < COLUMNS; k++) EXPECT_EQ(all[i * COLUMNS + k], 0.0) << i << " " << k;
+    for (int k = 0; k < COLUMNS; k++) {
+      if ((i + 1) % 2 == 0) EXPECT_EQ(odd[i * COLUMNS + k], 0.0) << "outside, " << i << " " << k;
+      else EXPECT_NEAR(odd[i * COLUMNS + k], 0.0, 1e-12) << "inside, " << i << " " << k;
+    }
+  }
+}
+
 TEST(Nonaffine, NoWindowAverageBeforeTheFirstCompleteWindow)
 {
   // defined at step 30 with window 50: the window ending at step 50 is
