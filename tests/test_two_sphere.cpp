@@ -375,6 +375,32 @@ TEST(TwoSphere, PairLocalReportsGapForcesAndFrictionState)
   EXPECT_GT(pl[0][5], 0.0);
 }
 
+// single()'s force for compute pair/local force fx fy fz: a resting contact along x carries
+// kn delta (repulsive, so fx has the sign of x_i - x_j); approaching adds the normal
+// lubrication p6 to it
+TEST(TwoSphere, PairLocalForceIsTheNormalForce)
+{
+  for (const char *velocity : {"", "set atom 1 vx 0.1"}) {
+    SCOPED_TRACE(velocity);
+    LammpsSession lmp;
+    Pair2 p;
+    p.gap = -1.5e-3;
+    p.setup = velocity;
+    build(lmp, p);
+    lmp.run("compute pl all pair/local p3 p6 force fx fy fz dx cutoff radius\nrun 0 post no");
+    auto **pl = (double **) lammps_extract_compute(lmp.handle(), "pl", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY);
+    ASSERT_NE(pl, nullptr);
+    const double expected = *velocity ? 1.5 + pl[0][1] : 1.5;
+    if (*velocity) EXPECT_GT(pl[0][1], 0.0);
+    else EXPECT_EQ(pl[0][1], 0.0);
+    EXPECT_NEAR(pl[0][0], 1.5, 1e-9);
+    EXPECT_NEAR(pl[0][2], expected, 1e-9 * expected);
+    EXPECT_NEAR(pl[0][3], expected * (pl[0][6] > 0 ? 1.0 : -1.0), 1e-9 * expected);
+    EXPECT_EQ(pl[0][4], 0.0);
+    EXPECT_EQ(pl[0][5], 0.0);
+  }
+}
+
 TEST(TwoSphere, FixAdaptChangesViscosity)
 {
   // extract("eta"): fix adapt can change eta_f during a run (stock lubricate cannot)
