@@ -292,6 +292,39 @@ TEST(StressControl, BoundsAndStressAverageFollowTheLawInARun)
   }
 }
 
+// kinetic yes: the controlled stress is the pair's plus the kinetic stress of the peculiar
+// velocities (stock compute temp/deform); kinetic no: the pair's alone. Three spheres far
+// apart (no pair stress) with velocities off the affine flow: the fix's measured sigma_xy
+// (vector 2) is that of a compute stress/clm with ke temp/deform, or exactly 0. The rate is
+// held (rate/min = rate/max), so that temp/deform subtracts the streaming velocity of the rate
+// the fix measured with (it sets the next step's rate in the same end of step)
+TEST(StressControl, KineticKeywordAddsThePeculiarMomentumFlux)
+{
+  for (const std::string kinetic : {"yes", "no"}) {
+    SCOPED_TRACE(kinetic);
+    LammpsSession lmp;
+    lmp.run("units lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+            "region box prism 0 6 0 6 0 6 0 0 0\ncreate_box 1 box\ncreate_atoms 1 single 1 1 1\n"
+            "create_atoms 1 single 3 3 3\ncreate_atoms 1 single 5 1.5 4.5\n"
+            "set group all diameter 1.0\nset group all density 1.0\nneighbor 0.3 bin\n"
+            "set atom 1 vx 0.3 vy 0.2\nset atom 2 vx -0.1 vy 0.4 vz 0.1\nset atom 3 vx 0.2 vy -0.3\n"
+            "pair_style lubricate/clm 1.0\npair_coeff * * 1.0e4 2857.0 1.0 1.0\n"
+            "fix integrate all nve/sphere\n"
+            "fix s all deform/stress/clm 1.0e-3 rate 0.05 rate/min 0.05 rate/max 0.05 kinetic " +
+            kinetic + "\n"
+            "compute td all temp/deform\ncompute st all stress/clm ke td\n"
+            "thermo_style custom step f_s[2] c_st[2]\ntimestep 1e-3\nthermo 0\nrun 20 post no");
+    auto *st = (double *) lammps_extract_compute(lmp.handle(), "st", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR);
+    ASSERT_NE(st, nullptr);
+    ASSERT_GT(std::fabs(st[1]), 1e-6) << "the peculiar velocities carry a shear stress";
+    const double measured = fix_vector(lmp, "s", 1);
+    if (kinetic == "yes")
+      EXPECT_NEAR(measured, st[1], 1e-12 * std::fabs(st[1]));
+    else
+      EXPECT_EQ(measured, 0.0);
+  }
+}
+
 // ---- errors -------------------------------------------------------------
 
 namespace {
