@@ -71,7 +71,8 @@ TEST(ImplicitStep, SelfResistanceIsTheJeffreyOnishiSum)
   const double y12 = 6 * PI * eta * a1 * Y11A(a2 / a1, 2 * h12 / (a1 + a2));
   const double x13 = 6 * PI * eta * a1 * X11A(1.0, 2 * h13 / (a1 + a3));
   const double y13 = 6 * PI * eta * a1 * Y11A(1.0, 2 * h13 / (a1 + a3));
-  for (const std::string part : {"full", "normal"}) {
+  // "" is the default, which must be the squeeze part alone
+  for (const std::string part : {"full", "normal", ""}) {
     LammpsSession lmp(MPI_COMM_SELF);
     lmp.run("units lj\natom_style sphere\natom_modify map array\nboundary p p p\n"
             "region box block -6 6 -6 6 -6 6\ncreate_box 2 box\ncreate_atoms 1 single 0 0 0");
@@ -79,8 +80,8 @@ TEST(ImplicitStep, SelfResistanceIsTheJeffreyOnishiSum)
     lmp.run("create_atoms 1 single 0 " + std::to_string(a1 + a3 + h13) + " 0");
     lmp.run("set atom 2 diameter 1.4\nset group all density 1.0\ncomm_modify vel yes\n"
             "neighbor 0.5 bin\npair_style lubricate/clm " + std::to_string(eta) +
-            "\npair_coeff * * 1000 500 1.0 1.0\nfix int all nve/sphere/clm implicit " + part +
-            "\nrun 0 post no");
+            "\npair_coeff * * 1000 500 1.0 1.0\nfix int all nve/sphere/clm" +
+            (part.empty() ? "" : " implicit " + part) + "\nrun 0 post no");
     const std::vector<double> s = lmp.gather_output("f_int", 6);
     const bool full = part == "full";
     const double xx = x12 + (full ? y13 : 0.0), yy = x13 + (full ? y12 : 0.0);

@@ -269,6 +269,9 @@ TEST(TwoSphere, GapShiftIsTheFloorLawAtTheShiftedGap)
     const Result floor = forces_at_setup(p);
     EXPECT_NEAR(shifted.f[0], floor.f[0], 1e-12 * std::fabs(floor.f[0])) << "h = " << h;
     EXPECT_NEAR(shifted.f[3], -shifted.f[0], 1e-12 * std::fabs(floor.f[0])) << "h = " << h;
+    // and by hand: the Jeffrey-Onishi squeeze at the shifted gap h + h_min
+    const double hand = -6 * PI * p.eta * p.ai * X11A(1.0, xi_of(p, h + hmin)) * 0.1;
+    EXPECT_NEAR(shifted.f[0], hand, 1e-10 * std::fabs(hand)) << "h = " << h;
   }
   p.coeffs = "1e-300 0 0 0";
   p.gap = -1e-4;
