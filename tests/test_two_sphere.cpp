@@ -404,6 +404,26 @@ TEST(TwoSphere, PairLocalForceIsTheNormalForce)
   }
 }
 
+// resistance poly on unequal spheres: F_j != -F_i, and the pair virial is the average of the
+// two sides, W_ab = del_a (F_i - F_j)_b / 2 with del = x_i - x_j (compute pressure NULL pair)
+TEST(TwoSphere, PolyVirialIsTheAverageOfTheTwoSides)
+{
+  LammpsSession lmp;
+  Pair2 p;    // radii 0.5 and 0.7, gap 0.01 along x
+  p.style_args = "resistance poly";
+  p.setup = "set atom 1 vx 0.1 vy 0.05\ncompute pp all pressure NULL pair\n"
+            "variable wxx equal c_pp[1]*vol\nvariable wxy equal c_pp[4]*vol\n"
+            "thermo_style custom step v_wxx v_wxy";
+  build(lmp, p);
+  lmp.run("run 0 post no");
+  const std::vector<double> f = lmp.gather("f", 3);
+  ASSERT_GT(std::fabs(f[0] + f[3]), 1e-6 * std::fabs(f[0])) << "poly: not equal and opposite";
+  const double del_x = -(p.ai + p.aj + p.gap);    // atom 1 at the origin, atom 2 on +x
+  const double wxx = del_x * (f[0] - f[3]) / 2, wxy = del_x * (f[1] - f[4]) / 2;
+  EXPECT_NEAR(lmp.variable("wxx"), wxx, 1e-10 * std::fabs(wxx));
+  EXPECT_NEAR(lmp.variable("wxy"), wxy, 1e-10 * std::fabs(wxx));
+}
+
 TEST(TwoSphere, FixAdaptChangesViscosity)
 {
   // extract("eta"): fix adapt can change eta_f during a run (stock lubricate cannot)
