@@ -316,6 +316,29 @@ TEST(StressCLM, RelativeViscosityUsesTheAdaptedViscosity)
   EXPECT_NEAR(v[2], v[1] / (2.5 * 0.2), 1e-12 * std::fabs(v[2]));
 }
 
+// under pair_style hybrid/overlay stress/clm reports the lubricate/clm sub-style alone: its
+// total row is stock compute pressure NULL pair/hybrid lubricate/clm, not the whole pair's
+TEST(StressCLM, UnderHybridOnlyItsSubStyle)
+{
+  std::string input = three_spheres(10.0);
+  const std::string style = "pair_style lubricate/clm 0.0\npair_coeff * * 1000 500 1.0 1.0\n";
+  ASSERT_NE(input.find(style), std::string::npos);
+  input.replace(input.find(style), style.size(),
+                "pair_style hybrid/overlay lubricate/clm 0.0 soft 1.0\n"
+                "pair_coeff * * lubricate/clm 1000 500 1.0 1.0\npair_coeff * * soft 50.0\n"
+                "compute ph all pressure NULL pair/hybrid lubricate/clm\n"
+                "compute pall all pressure NULL pair\n");
+  input.replace(input.find("thermo_style custom step"), 24, "thermo_style custom step c_ph[1] c_pall[1]");
+  LammpsSession lmp;
+  lmp.run(input);
+  auto **rows = (double **) lammps_extract_compute(lmp.handle(), "sc", LMP_STYLE_GLOBAL, LMP_TYPE_ARRAY);
+  auto *ph = (double *) lammps_extract_compute(lmp.handle(), "ph", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR);
+  auto *pall = (double *) lammps_extract_compute(lmp.handle(), "pall", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR);
+  ASSERT_NE(rows, nullptr);
+  ASSERT_GT(std::fabs(pall[0] - ph[0]), 1e-3 * std::fabs(ph[0])) << "soft must add a virial";
+  for (int k = 0; k < 6; k++) EXPECT_NEAR(rows[TOTAL][k], ph[k], 1e-12 * std::fabs(ph[0])) << k;
+}
+
 TEST(StressCLM, ThreeSpheresExactContactStress)
 {
   const double lbox = 10.0;
