@@ -101,6 +101,24 @@ TEST_P(AlternatingLattice, AnalyticCorrelationOnOneAndTwoRanks)
 
 INSTANTIATE_TEST_SUITE_P(Newton, AlternatingLattice, ::testing::Values("on", "off"));
 
+// on the sub-group of the even sites only pairs with both atoms in it count: no pair at r = 1
+// or sqrt3 (their partners are odd), the 12 even neighbours at sqrt2 of each of the 32 even
+// atoms, all with the same vbar (correlation +|u0|^2)
+TEST(Vcorr, OnlyPairsInsideTheGroup)
+{
+  LammpsSession lmp;
+  std::string input = lattice + alternating_window;
+  input.replace(input.find("compute vc all"), 14, "variable even atom v_parity>0\ngroup even variable even\n"
+                "compute vc even");
+  lmp.run(input);
+  const std::vector<double> out = vcorr_array(lmp, "vc", 13);
+  for (int b = 0; b < 13; b++) {
+    const bool root2 = b == 9;
+    EXPECT_NEAR(out[b * COLUMNS + 1], root2 ? 0.875 : 0.0, 1e-12) << "bin " << b;
+    EXPECT_EQ(out[b * COLUMNS + 2], root2 ? 32 * 12 / 2 : 0) << "bin " << b;
+  }
+}
+
 // ---------------------------------------------------------------------------
 
 namespace {
