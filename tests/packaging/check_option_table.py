@@ -4,7 +4,8 @@
 # "*keyword* value = ...") has a row in doc/robustness.rst's option table, under the table of
 # its style ("list-table:: <command> <style>..."), and so does every value of an enumerated
 # keyword ("*kw* value = *a* or *b*"): the row's item names it as ``kw a`` (a placeholder
-# keyword as ``kw``). A keyword added to a page without its row, and the test it names, fails.
+# keyword as ``kw``), and every style of a page (stress/clm/atom too) has a table. A keyword added
+# to a page without its row, and the test it names, fails.
 # With --self-test, the parser is checked on a page and a table written here.
 #   usage: check_option_table.py <repository top folder> | --self-test
 import pathlib
@@ -14,10 +15,11 @@ import sys
 KEYWORD_LINE = re.compile(r"^\s+\*([a-z][a-z0-9/_]*)\*\s+value\s*=\s*(.*)$")
 
 
-def style_of(page):
-    """'pair_style lubricate/clm' from the page's first index line, or None."""
-    m = re.search(r"^\.\. index:: (pair_style|compute|fix) (\S+)$", page, re.M)
-    return f"{m.group(1)} {m.group(2)}" if m else None
+def styles_of(page):
+    """['pair_style lubricate/clm', ...] from the page's index lines (accelerator variants,
+    which share the table of their style, left out)"""
+    return [f"{c} {s}" for c, s in re.findall(r"^\.\. index:: (pair_style|compute|fix) (\S+)$",
+                                              page, re.M) if not s.endswith("/omp")]
 
 
 def keywords(page):
@@ -69,12 +71,16 @@ def check(top):
     problems, count = [], 0
     for path in sorted(doc.glob("*.rst")):
         page = path.read_text()
-        style = style_of(page)
-        if not style:
+        styles = styles_of(page)
+        if not styles:
             continue
+        # the Syntax block's keywords are those of the page's first style; every style of the
+        # page (stress/clm and stress/clm/atom) has a table of its own
         kws = keywords(page)
         count += len(kws)
-        problems += missing_rows(style, kws, captions)
+        problems += missing_rows(styles[0], kws, captions)
+        for style in styles[1:]:
+            problems += missing_rows(style, {}, captions)
     return problems, count
 
 
@@ -82,7 +88,9 @@ def self_test():
     page = ('.. index:: fix demo/clm\n\nSyntax\n""""""\n\n  .. parsed-literal::\n\n'
             '       *mode* value = *fast* or *slow* (only here)\n         fast = ...\n'
             '       *tol* value = t\n         t = a tolerance\n\nExamples\n""""""""\n')
-    assert style_of(page) == "fix demo/clm"
+    assert styles_of(page) == ["fix demo/clm"]
+    assert styles_of(".. index:: pair_style x/clm\n.. index:: pair_style x/clm/omp\n"
+                     ".. index:: compute y/clm/atom\n") == ["pair_style x/clm", "compute y/clm/atom"]
     assert keywords(page) == {"mode": ["fast", "slow"], "tol": []}, keywords(page)
     table = ('.. list-table:: fix demo/clm\n   :header-rows: 1\n\n   * - item\n     - test\n'
              '   * - ``mode fast`` (default)\n     - T.A\n   * - ``tol`` set\n     - T.B\n')
