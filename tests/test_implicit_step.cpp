@@ -643,6 +643,10 @@ TEST(ImplicitStep, ReportsItsSolvesAndStopsWhenOneFails)
       "unfix integrate\nfix integrate all nve/sphere/clm tol 1e-14 maxiter 1\nrun 5 post no");
   EXPECT_NE(err.find("the implicit lubrication solve did not converge"), std::string::npos)
       << err;
+  // the default maxiter is 200: a tolerance no solve reaches stops after 200 iterations
+  const std::string at_default = lmp.error_of(
+      "unfix integrate\nfix integrate all nve/sphere/clm tol 1e-300\nrun 5 post no");
+  EXPECT_NE(at_default.find("after 200 iterations (tol 1e-300)"), std::string::npos) << at_default;
 }
 
 TEST(ImplicitStep, NamesWhatItNeeds)

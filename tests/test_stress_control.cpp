@@ -325,6 +325,26 @@ TEST(StressControl, KineticKeywordAddsThePeculiarMomentumFlux)
   }
 }
 
+// the documented defaults gain 20 and average 0.0125 are those values: a run without the
+// keywords is bit for bit the run with them typed in (and not the run at another gain)
+TEST(StressControl, DefaultGainAndAverageAreTheDocumentedValues)
+{
+  auto run = [](const std::string &keywords) {
+    LammpsSession lmp;
+    lmp.run("units lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+            "region box prism 0 6 0 6 0 6 0 0 0\ncreate_box 1 box\ncreate_atoms 1 single 2 3 3\n"
+            "create_atoms 1 single 2.7 2.3 3\nset group all diameter 1.0\nset group all density 1.0\n"
+            "neighbor 0.3 bin\npair_style lubricate/clm 0.0\npair_coeff * * 1e4 0.0 0.0 0.0\n"
+            "fix s all deform/stress/clm 1e-3 rate 0.1" + keywords + "\ntimestep 1e-3\nthermo 0\n"
+            "run 200 post no");
+    return std::vector<double>{fix_vector(lmp, "s", 0), fix_vector(lmp, "s", 2)};
+  };
+  const std::vector<double> defaults = run("");
+  EXPECT_EQ(defaults, run(" gain 20 average 0.0125"));
+  EXPECT_NE(defaults[0], run(" gain 21")[0]);
+  EXPECT_NE(defaults[1], run(" average 0.0126")[1]);
+}
+
 // ---- errors -------------------------------------------------------------
 
 namespace {
