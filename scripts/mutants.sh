@@ -51,6 +51,7 @@ MUTANTS=(
   "file-set-twice-allowed|$P/clm_parameter_file.cpp|if (std::find(known.begin(), known.end(), set) != known.end())|if (false)|a parameter file with a set given twice read silently"
   "file-value-strtod|$P/clm_parameter_file.cpp|utils::is_double(word) ? std::strtod(word.c_str(), nullptr) : NAN|std::strtod(word.c_str(), nullptr)|a parameter file's values read by strtod (hex floats accepted)"
   "stress-group-ignored|$P/compute_stress_clm.cpp|if (!peratom && igroup != 0)|if (false)|stress/clm of a group reports the whole system's stress"
+  "history-delete-unguarded|$P/pair_lubricate_clm.cpp|if (modify->get_fix_by_id(id)) modify->delete_fix(id);|modify->delete_fix(id);|the pair's destructor deletes a history fix the input already unfixed (an exception from a destructor ends the program)"
   "implicit-dt-factor-half|$P/fix_nve_sphere_clm.cpp|ImplicitStep<DOF> step{this, 2.0 * dtf};|ImplicitStep<DOF> step{this, dtf};|the implicit step solves (M + dt/2 R) dU = dt/2 F (issue 29: passed every GoogleTest then)"
   "dashpot-not-restarted|$P/pair_lubricate_clm.cpp|if (dashpot_time > 0.0) fwrite(&dashpot_time, sizeof(double), 1, fp);|(void) 0;|dashpot: its time left out of restart files"
 )

@@ -183,6 +183,10 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"force_not_finite",
                   two_spheres + ok_style + "pair_coeff * * 1000 500 1 1\nset atom 2 vx 1e308\n",
                   "run 0", "has a non-finite force or torque at step 0"},
+        ErrorCase{"history_fix_deleted",
+                  two_spheres + ok_style + "pair_coeff * * 1000 500 1 1\nrun 0\n"
+                  "unfix NEIGH_HISTORY_LUBECLM\n",
+                  "run 0", "Pair lubricate/clm could not find its history fix"},
         ErrorCase{"deform_before_pair",
                   two_spheres + "change_box all triclinic\ncomm_modify vel yes\n"
                   "fix d all deform 1 xy erate 0.01 remap v\n",
@@ -325,6 +329,37 @@ TEST(PairWarnings, DeepOverlapOncePerRun)
   std::string shallow = deep;
   shallow.replace(shallow.find("0.94 0 0"), 8, "0.96 0 0");
   EXPECT_EQ(log_of(shallow + "run 5", "shallow").find("overlaps above"), std::string::npos);
+  // the threaded style reports it the same way, once
+  bool threaded = false;
+  {
+    // closed before the next session: with it still open, the next session's plugin load
+    // left pair_style lubricate/clm unknown there (seen with LAMMPS 4 Feb 2025)
+    LammpsSession probe;
+    threaded = lammps_has_style(probe.handle(), "pair", "lubricate/clm/omp");
+  }
+  if (!threaded) GTEST_SKIP() << "LAMMPS built without the OPENMP package: no lubricate/clm/omp";
+  const std::string omp = log_of("package omp 2\nsuffix omp\n" + deep + "run 5", "deep_omp");
+  const auto first_omp = omp.find("overlaps above 0.1 d_ij");
+  ASSERT_NE(first_omp, std::string::npos);
+  EXPECT_NE(omp.find("lubricate/clm/omp"), std::string::npos) << "the /omp style ran";
+  EXPECT_EQ(omp.find("overlaps above 0.1 d_ij", first_omp + 1), std::string::npos);
+}
+
+// a skin above the lubrication range but below twice it leaves too little for the relative
+// drift between rebuilds: a warning naming both; twice the range or more: none
+TEST(PairWarnings, SkinBelowTwiceTheLubricationRange)
+{
+  const std::string pair =
+      "units lj\natom_style sphere\natom_modify map array\nregion box block -4 4 -4 4 -4 4\n"
+      "create_box 1 box\ncreate_atoms 1 single 0 0 0\ncreate_atoms 1 single 1.01 0 0\n"
+      "set group all diameter 1.0\nset group all density 1.0\ncomm_modify vel yes\n"
+      "pair_style lubricate/clm 1.0\npair_coeff * * 1000 500 1 1\n";
+  // h_max d_ij = 0.05 x 0.5 = 0.025
+  const std::string narrow = log_of(pair + "neighbor 0.04 bin\nrun 0", "skin_narrow");
+  EXPECT_NE(narrow.find("neighbor skin 0.04 leaves less than hmax*d_ij = 0.025 for relative drift"),
+            std::string::npos) << narrow;
+  EXPECT_EQ(log_of(pair + "neighbor 0.05 bin\nrun 0", "skin_wide").find("leaves less than"),
+            std::string::npos);
 }
 
 TEST(PairWarnings, RunZeroUnderFixDeformRemapV)

@@ -464,3 +464,28 @@ TEST(StressControlErrors, RestartRateOfTheOtherSign)
   if (is_rank0()) std::remove(file.c_str());
   EXPECT_NE(err.find("restart's rate has the other sign"), std::string::npos) << "got: " << err;
 }
+
+// a restart continues at the saved rate, clipped to the bounds of the new fix command: saved
+// near 0.1, continued with rate/max 0.05 (and rate/min 0.15) the coming step's rate is the bound
+TEST(StressControl, RestartRateClippedToTheNewBounds)
+{
+  const std::string file = "stress_control_bounds.bin";
+  double saved = 0.0;
+  {
+    LammpsSession lmp;
+    lmp.run(sheared_box + "fix s all deform/stress/clm 1.0 rate 0.1\ntimestep 1e-4\nthermo 0\n"
+            "run 2 post no\nwrite_restart " + file);
+    saved = fix_vector(lmp, "s", 0);
+  }
+  ASSERT_GT(saved, 0.05);
+  ASSERT_LT(saved, 0.15);
+  for (const std::string bounds : {"rate 0.04 rate/max 0.05", "rate 0.2 rate/min 0.15", "rate 0.05"}) {
+    SCOPED_TRACE(bounds);
+    LammpsSession lmp;
+    lmp.run("read_restart " + file + "\ncomm_modify vel yes\nneighbor 0.3 bin\n"
+            "fix s all deform/stress/clm 1.0 " + bounds + "\nthermo 0\nrun 0 post no");
+    const double expected = bounds == "rate 0.05" ? saved : (bounds.find("max") != std::string::npos ? 0.05 : 0.15);
+    EXPECT_DOUBLE_EQ(fix_vector(lmp, "s", 0), expected);
+  }
+  if (is_rank0()) std::remove(file.c_str());
+}

@@ -108,10 +108,10 @@ PairLubricateCLM::~PairLubricateCLM()
   delete[] svector;
   memory->destroy(vatom_part);
 
-  if (!fix_history)
-    modify->delete_fix(history_id + "_DUMMY");
-  else
-    modify->delete_fix(history_id);
+  // the history fix (or its placeholder) is gone if the input unfixed it: deleting it again
+  // would throw from this destructor, ending the program instead of reporting the error
+  const std::string id = fix_history ? history_id : history_id + "_DUMMY";
+  if (modify->get_fix_by_id(id)) modify->delete_fix(id);
 
   if (allocated) {
     memory->destroy(setflag);
