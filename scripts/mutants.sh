@@ -52,6 +52,9 @@ MUTANTS=(
   "file-value-strtod|$P/clm_parameter_file.cpp|utils::is_double(word) ? std::strtod(word.c_str(), nullptr) : NAN|std::strtod(word.c_str(), nullptr)|a parameter file's values read by strtod (hex floats accepted)"
   "stress-group-ignored|$P/compute_stress_clm.cpp|if (!peratom && igroup != 0)|if (false)|stress/clm of a group reports the whole system's stress"
   "history-delete-unguarded|$P/pair_lubricate_clm.cpp|if (modify->get_fix_by_id(id)) modify->delete_fix(id);|modify->delete_fix(id);|the pair's destructor deletes a history fix the input already unfixed (an exception from a destructor ends the program)"
+  "stokes-drag-sign|$P/stokes_drag.h|f[k] = translation * (u_inf[k] - v[k]);|f[k] = translation * (v[k] - u_inf[k]);|drag: the one-body drag pushes the sphere along its slip (energy injected)"
+  "stokes-drag-spin-frame|$P/stokes_drag.h|spin[2] = -0.5 * g_xy;|spin[2] = 0.0;|drag: the rotational drag against the lab frame, not the flow's vorticity"
+  "drag-not-restarted|$P/pair_lubricate_clm.cpp|stokes_drag_on = (flags[2] & DRAG_FLAG) != 0;|stokes_drag_on = false;|drag: the keyword lost when a restart file is read"
   "implicit-dt-factor-half|$P/fix_nve_sphere_clm.cpp|ImplicitStep<DOF> step{this, 2.0 * dtf};|ImplicitStep<DOF> step{this, dtf};|the implicit step solves (M + dt/2 R) dU = dt/2 F (issue 29: passed every GoogleTest then)"
   "dashpot-not-restarted|$P/pair_lubricate_clm.cpp|if (dashpot_time > 0.0) fwrite(&dashpot_time, sizeof(double), 1, fp);|(void) 0;|dashpot: its time left out of restart files"
 )

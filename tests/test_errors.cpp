@@ -74,6 +74,8 @@ INSTANTIATE_TEST_SUITE_P(
                   "hmin = 0 must be > 0"},
         ErrorCase{"dashpot_not_positive", two_spheres, "pair_style lubricate/clm 1.0 dashpot 0",
                   "dashpot = 0 must be > 0 (LF_DEM's contact.relaxation_time, a time)"},
+        ErrorCase{"bad_drag", two_spheres, "pair_style lubricate/clm 1.0 drag maybe",
+                  "drag must be yes or no, not maybe"},
         ErrorCase{"bad_gap", two_spheres, "pair_style lubricate/clm 1.0 gap clamp",
                   "gap must be floor or shift, not clamp"},
         ErrorCase{"dashpot_with_poly", two_spheres,

@@ -190,7 +190,7 @@ TEST(Invariants, RestartContinuesExactly)
 }
 
 // Non-default settings survive the restart file (hmin, hmax, friction lfdem, the typeset law
-// with the seed pump, per-type-pair coefficients that differ), and a file written on 2 ranks
+// with the seed pump, the dashpot, gap shift and the Stokes drag, per-type-pair coefficients that differ), and a file written on 2 ranks
 // is read on 1: run 2N on 2 ranks == run N on 2 ranks + write_restart + read_restart on 1
 // rank + run N. With any setting lost the restarted run would fall back to the default,
 // which gives another trajectory (checked: the default run differs by far more).
@@ -199,7 +199,8 @@ TEST(Invariants, RestartNonDefaultSettingsTwoRanksToOne)
   const int n = 300;
   const std::string file = "invariants_restart_settings.bin";
   const std::string model =
-      " 1.0 hmin 0.003 hmax 0.08 friction lfdem resistance seed pump seed dashpot 0.02 gap shift\n"
+      " 1.0 hmin 0.003 hmax 0.08 friction lfdem resistance seed pump seed dashpot 0.02 gap shift"
+      " drag yes\n"
       "pair_coeff 1 1 1.0e4 2857.0 1.0 1.0\npair_coeff 1 2 1.4e4 4000.0 0.6 1.5\n"
       "pair_coeff 2 2 2.0e4 5714.0 0.8 2.5\n";
   ShearedState straight, fresh_default;

@@ -281,6 +281,47 @@ TEST(TwoSphere, GapShiftIsTheFloorLawAtTheShiftedGap)
   EXPECT_EQ(forces_at_setup(p).f[0], inside);
 }
 
+// drag yes: every sphere feels 6 pi eta a (U_inf - v) and 8 pi eta a^3 (Omega_inf - omega), by
+// hand. At rest fluid (no deformation) on a lone sphere; then in simple shear, xy erate 0.2 and
+// remap v, after one step without an integrator: U_inf = (0.2 (y - ylo), 0, 0),
+// Omega_inf = (0, 0, -0.1). The pair of lubricated spheres keeps its pair forces (the drag adds
+// to them, equal for both: the force sum is the drag sum)
+TEST(TwoSphere, StokesDragInTheAffineFlow)
+{
+  const double eta = 1.5, a = 0.5;
+  const double v[3] = {0.3, -0.2, 0.1}, w[3] = {0.4, 0.5, -0.6};
+  for (const bool sheared : {false, true}) {
+    SCOPED_TRACE(sheared ? "sheared" : "at rest");
+    LammpsSession lmp;
+    lmp.run("units lj\natom_style sphere\natom_modify map array\nboundary p p p\n"
+            "region box prism -6 6 -6 6 -6 6 0 0 0\ncreate_box 1 box\ncreate_atoms 1 single 1 2 3\n"
+            "set group all diameter 1.0\nset group all density 1.0\ncomm_modify vel yes\n"
+            "neighbor 0.5 bin\nset atom 1 vx 0.3 vy -0.2 vz 0.1 omega 0.4 0.5 -0.6\n"
+            "pair_style lubricate/clm 1.5 drag yes\npair_coeff * * 1000 500 1 1\n" +
+            std::string(sheared ? "fix shear all deform 1 xy erate 0.2 remap v\nrun 1 post no"
+                                : "run 0 post no"));
+    const std::vector<double> f = lmp.gather("f", 3), t = lmp.gather("torque", 3),
+                              x = lmp.gather("x", 3);
+    const double u[3] = {sheared ? 0.2 * (x[1] + 6.0) : 0.0, 0.0, 0.0};
+    const double spin[3] = {0.0, 0.0, sheared ? -0.1 : 0.0};
+    for (int k = 0; k < 3; k++) {
+      const double fk = 6 * PI * eta * a * (u[k] - v[k]);
+      const double tk = 8 * PI * eta * a * a * a * (spin[k] - w[k]);
+      EXPECT_NEAR(f[k], fk, 1e-12 * std::fabs(fk) + 1e-15) << k;
+      EXPECT_NEAR(t[k], tk, 1e-12 * std::fabs(tk) + 1e-15) << k;
+    }
+  }
+  // with a lubricated neighbour: the pair forces stay equal and opposite, the drag adds its own
+  Pair2 p;
+  p.setup = "set atom 1 vx 0.1";
+  const Result without = forces_at_setup(p);
+  p.style_args = "drag yes";
+  const Result with = forces_at_setup(p);
+  const double drag1 = -6 * PI * p.eta * p.ai * 0.1;
+  EXPECT_NEAR(with.f[0] - without.f[0], drag1, 1e-12 * std::fabs(drag1));
+  EXPECT_NEAR(with.f[3] - without.f[3], 0.0, 1e-15);
+}
+
 TEST(TwoSphere, NoLubricationBeyondHmax)
 {
   Pair2 p;

@@ -7,6 +7,7 @@
 #include "pair_lubricate_clm_eval.h"
 #include "clm_parameter_file.h"
 #include "finite_check.h"
+#include "stokes_drag.h"
 #include "input_args.h"
 
 #include "atom.h"
@@ -34,11 +35,11 @@ using MathConst::MY_PI;
 
 static constexpr double BIG = 1.0e300;
 // in the third flag of the restart settings: the dashpot time follows them; the gap is shifted
-static constexpr int DASHPOT_FLAG = 1 << 8, GAP_SHIFT_FLAG = 1 << 9;
+static constexpr int DASHPOT_FLAG = 1 << 8, GAP_SHIFT_FLAG = 1 << 9, DRAG_FLAG = 1 << 10;
 static const char STYLE_NAME[] = "Pair style lubricate/clm";
 static const char STYLE_USAGE[] =
     "pair_style lubricate/clm eta_f [hmin f] [hmax f] [resistance jo|normal|seed|poly] [pump kk|seed] "
-    "[friction clm|lfdem] [dashpot t_r] [gap floor|shift] [kernel batched|scalar]";
+    "[friction clm|lfdem] [dashpot t_r] [gap floor|shift] [drag yes|no] [kernel batched|scalar]";
 static const char COEFF_NAME[] = "Pair coeff lubricate/clm";
 static const char COEFF_USAGE[] = "pair_coeff I J kn kt mu F_CL";
 
@@ -207,6 +208,7 @@ void PairLubricateCLM::compute(int eflag, int vflag)
   eval(0, list->inum, sink);
   if (sink.deep_overlap) overlap_seen = true;
   warn_overlaps();
+  if (stokes_drag_on) apply_stokes_drag();
   check_finite_forces();
 }
 
@@ -256,6 +258,32 @@ void PairLubricateCLM::check_radii()
                  "lubrication cut-offs are set at the start of a run; grow spheres between "
                  "runs (run N, then run again)",
                  atom->tag[i], radius[i], maxrad[type[i]], type[i]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   keyword drag yes: the one-body Stokes drag of each owned sphere in the
+   box's affine flow (stokes_drag.h), on top of the pair forces; it has no
+   stresslet, so no virial
+------------------------------------------------------------------------- */
+
+void PairLubricateCLM::apply_stokes_drag()
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double **f = atom->f, **torque = atom->torque;
+  const double *radius = atom->radius;
+  double spin_inf[3];
+  affine_spin(domain->h_rate, domain->h_inv, spin_inf);
+  const double drag6 = drag_factor(), spin8 = spin_factor();
+  for (int i = 0; i < atom->nlocal; i++) {
+    double lamda[3], u_inf[3], fi[3], ti[3];
+    domain->x2lamda(x[i], lamda);
+    affine_velocity(domain->h_rate, domain->h_ratelo, lamda, u_inf);
+    stokes_drag(drag6, spin8, radius[i], v[i], omega[i], u_inf, spin_inf, fi, ti);
+    for (int k = 0; k < 3; k++) {
+      f[i][k] += fi[k];
+      torque[i][k] += ti[k];
+    }
   }
 }
 
@@ -415,6 +443,7 @@ void PairLubricateCLM::settings(int narg, char **arg)
   kernel = Kernel::Batched;
   dashpot_time = 0.0;
   gap_shift = false;
+  stokes_drag_on = false;
 
   bool pump_given = false;
   std::vector<std::string> seen;
@@ -423,7 +452,7 @@ void PairLubricateCLM::settings(int narg, char **arg)
     const std::string key = arg[iarg];
     // an unknown word first: a stray number is an extra argument, not a keyword without value
     if (key != "hmin" && key != "hmax" && key != "pump" && key != "friction" && key != "resistance" &&
-        key != "kernel" && key != "dashpot" && key != "gap")
+        key != "kernel" && key != "dashpot" && key != "gap" && key != "drag")
       error->all(FLERR, "Unknown pair_style lubricate/clm keyword: {} (usage: {})", key,
                  STYLE_USAGE);
     require_once(lmp, STYLE_NAME, seen, key);
@@ -469,6 +498,13 @@ void PairLubricateCLM::settings(int narg, char **arg)
         gap_shift = true;
       else
         error->all(FLERR, "Pair style lubricate/clm: gap must be floor or shift, not {}", val);
+    } else if (key == "drag") {
+      if (val == "yes")
+        stokes_drag_on = true;
+      else if (val == "no")
+        stokes_drag_on = false;
+      else
+        error->all(FLERR, "Pair style lubricate/clm: drag must be yes or no, not {}", val);
     } else if (key == "dashpot") {
       dashpot_time = number_arg(lmp, STYLE_NAME, "dashpot", val, STYLE_USAGE);
       if (dashpot_time <= 0.0)
@@ -812,7 +848,7 @@ void PairLubricateCLM::write_restart_settings(FILE *fp)
   // the keyword existed read as before
   const int flags[3] = {static_cast<int>(resistance_set), static_cast<int>(pump_form),
                         static_cast<int>(friction_rule) | (dashpot_time > 0.0 ? DASHPOT_FLAG : 0) |
-                            (gap_shift ? GAP_SHIFT_FLAG : 0)};
+                            (gap_shift ? GAP_SHIFT_FLAG : 0) | (stokes_drag_on ? DRAG_FLAG : 0)};
   fwrite(&eta, sizeof(double), 1, fp);
   fwrite(&hmin_factor, sizeof(double), 1, fp);
   fwrite(&hmax_factor, sizeof(double), 1, fp);
@@ -840,7 +876,8 @@ void PairLubricateCLM::read_restart_settings(FILE *fp)
   resistance_set = static_cast<ResistanceSet>(flags[0]);
   pump_form = static_cast<PumpForm>(flags[1]);
   gap_shift = (flags[2] & GAP_SHIFT_FLAG) != 0;
-  friction_rule = static_cast<FrictionRule>(flags[2] & ~(DASHPOT_FLAG | GAP_SHIFT_FLAG));
+  stokes_drag_on = (flags[2] & DRAG_FLAG) != 0;
+  friction_rule = static_cast<FrictionRule>(flags[2] & ~(DASHPOT_FLAG | GAP_SHIFT_FLAG | DRAG_FLAG));
 }
 
 void PairLubricateCLM::write_restart(FILE *fp)
@@ -931,6 +968,9 @@ void PairLubricateCLM::print_settings(const std::string &law)
   if (eta > 0.0 && stable_dt_lube < BIG)
     text += fmt::format(" and m/(6 pi eta a_sq(h_min)) = {:.4g}", stable_dt_lube);
   if (gap_shift) text += "; gap shifted by hmin (h_eff = h + hmin, LF_DEM's regularisation)";
+  if (stokes_drag_on)
+    text += "; comparison mode: one-body Stokes drag 6 pi eta_f a (U_inf - v), 8 pi eta_f a^3 "
+            "(Omega_inf - omega) on every sphere (LF_DEM's sd_coeff 1)";
   if (dashpot_time > 0.0)
     text += fmt::format("; comparison mode: LF_DEM's contact dashpot inside contacts, relaxation "
                         "time {} with length unit a = {} (the smallest radius)",

@@ -95,6 +95,7 @@ class PairLubricateCLM : public Pair {
   double dashpot_time;               // LF_DEM's contact.relaxation_time (keyword dashpot), 0: off
   double dashpot_length;             // its length unit a: the smallest radius (init_style())
   bool gap_shift;                    // keyword gap shift: h_eff = h + h_min (LF_DEM), else the floor
+  bool stokes_drag_on;               // keyword drag yes: one-body Stokes drag (LF_DEM), else none
   LubeCLM::ResistanceSet resistance_set;
   LubeCLM::PumpForm pump_form;
   LubeCLM::FrictionRule friction_rule;
@@ -163,6 +164,7 @@ class PairLubricateCLM : public Pair {
   // radii are checked against maxrad every step: the cut-offs are set at init
   void check_radii();
   void check_coefficients() const;
+  void apply_stokes_drag();
   void check_finite_forces() const;
 
   void allocate();

@@ -133,6 +133,7 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
     if (deep[t]) overlap_seen = true;
   }
   warn_overlaps();
+  if (stokes_drag_on) apply_stokes_drag();
   check_finite_forces();
 }
 
