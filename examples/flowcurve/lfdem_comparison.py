@@ -25,6 +25,11 @@ integrate explicitly past the squeeze limit is refused); the table (markdown) go
 output, the numbers to lfdem_comparison.csv, with the sampling stride of each run's series.
 
     lfdem_comparison.py [--lmp ../../build/lmp] [--only NAME,...] [--nice 5]
+                        [--packings seed1.data,seed2.data]
+
+With --packings (LF_DEM's configurations made into data files by lfdem_packing.py) it adds, on
+each packing k, the runs packing{k}_default, _dashpot, _default_drag, _dashpot_drag and
+_lfdem_model (LF_DEM's dashpot, gap shift and one-body drag together), strain 2.
 """
 import argparse
 import csv
@@ -53,7 +58,7 @@ LFDEM_TR = 1e-3 / LFDEM_GDOT                             # its contact.relaxatio
 LFDEM_FCL = 6.0 * math.pi * 0.25 * LFDEM_GDOT / 100.0    # rate 100 in critical-load units
 
 
-def runs():
+def runs(packings=()):
     """(name, St, kn, h_max, dt, integrate, extra): fix nve/sphere/clm (the lubrication
     implicit) at dt 1e-4 (5e-5 for kn 1e6), within the contact limit 0.2 sqrt(m/kn) (1.0e-4 for
     kn 1e6); one explicit run (nve/sphere) at dt 3e-5, below its squeeze limit 5.5e-5, as the
@@ -80,6 +85,15 @@ def runs():
     out.append(("lfdem_mode_clm", LFDEM_GDOT, LFDEM_KN, 0.05, 2e-4, imp, dict(dashpot, **friction)))
     out.append(("lfdem_mode_shift_clm", LFDEM_GDOT, LFDEM_KN, 0.05, 2e-4, imp, dict(shifted, **friction)))
     out.append(("default_lfdem_kn_clm", LFDEM_GDOT, LFDEM_KN, 0.05, 2e-4, imp, dict(long, **friction)))
+    # on LF_DEM's own packings (data files of lfdem_packing.py): our default, LF_DEM's contact
+    # dashpot, each with its one-body drag, and LF_DEM's whole model (dashpot, gap shift, drag)
+    modes = (("default", {}), ("dashpot", dict(dashpot=LFDEM_TR)), ("default_drag", dict(drag="yes")),
+             ("dashpot_drag", dict(dashpot=LFDEM_TR, drag="yes")),
+             ("lfdem_model", dict(dashpot=LFDEM_TR, gap="shift", drag="yes")))
+    for k, path in enumerate(packings, 1):
+        for mode, extra in modes:
+            out.append((f"packing{k}_{mode}", LFDEM_GDOT, LFDEM_KN, 0.05, 2e-4, imp,
+                        dict(long, datafile=os.path.abspath(path), **extra)))
     return out
 
 
@@ -117,16 +131,21 @@ def main():
     ap.add_argument("--lmp", default=os.path.join(REPO, "build", "lmp"))
     ap.add_argument("--only", help="comma-separated run names")
     ap.add_argument("--nice", type=int, default=5)
+    ap.add_argument("--packings", default="",
+                    help="comma-separated data files of LF_DEM's packings (lfdem_packing.py)")
     args = ap.parse_args()
+    packings = [p for p in args.packings.split(",") if p]
     only = set(args.only.split(",")) if args.only else None
     rows = []
-    for name, st, kn, hmax, dt, integrate, extra in runs():
+    for name, st, kn, hmax, dt, integrate, extra in runs(packings):
         if only and name not in only:
             continue
         rundir = run_one(args.lmp, name, st, kn, hmax, dt, integrate, extra, args.nice)
         s = summarize.summarize(rundir, "point", WINDOW, blocks=5)
         rows.append(dict(name=name, St=st, kn=kn, k_hat=kn / st, hmax=hmax, dt=dt, integrate=integrate,
                          dashpot=extra.get("dashpot", 0.0), friction=extra.get("friction", "none"),
+                         gap=extra.get("gap", "floor"), drag=extra.get("drag", "no"),
+                         packing=os.path.basename(extra.get("datafile", "in.packing")),
                          strain=extra.get("strain", STRAIN),
                          eta_r=s["eta_r"][0], eta_r_se=s["eta_r"][1],
                          eta_fluid=s["eta_fluid"][0], eta_fluid_se=s["eta_fluid"][1],
@@ -143,7 +162,7 @@ def main():
             kept = {r["name"]: r for r in csv.DictReader(f)}
     kept.update({r["name"]: {k: ("%.6g" % v if isinstance(v, float) else v) for k, v in r.items()}
                  for r in rows})
-    order = [run[0] for run in runs()]
+    order = [run[0] for run in runs(packings)]
     names = list(dict.fromkeys(k for r in [rows[0]] + list(kept.values()) for k in r)) if rows else []
     with open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=names, restval="")

@@ -7,7 +7,7 @@
 # as the studies use them, against values worked out by hand from the committed CSVs: the
 # squeeze limit against the one LAMMPS prints, the hard-particle kn and dt of flow points, the
 # interpolated expected stress, the refusal of an explicit step past the limit, the 2 % overlap
-# flag in the CSV and in the figures.
+# flag in the CSV and in the figures. LF_DEM's configuration as a data file (lfdem_packing.py).
 #   usage: test_flowcurve_scripts.py <examples/flowcurve folder>
 
 import csv
@@ -29,6 +29,7 @@ except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy
 FLOWCURVE = os.path.abspath(sys.argv[1])
 sys.path.insert(0, FLOWCURVE)
 import lfdem_comparison  # noqa: E402
+import lfdem_packing  # noqa: E402
 import make_figures  # noqa: E402
 import run_rules  # noqa: E402 (study.py put ../workflow on the path)
 import study  # noqa: E402
@@ -380,7 +381,28 @@ def test_flagged_points_in_the_figures(folder):
     assert os.path.getsize(os.path.join(folder, "flow_curves.png")) > 0
 
 
+def test_lfdem_packing(folder):
+    # two spheres of an LF_DEM configuration (radii 1 and 1.4 in its units, box 10): lengths
+    # halved, LF_DEM's (x, y, z) as our (x, z, y), wrapped into the box; types by size; phi and
+    # the smallest gap in units of the mean radius, worked out here
+    src, dst = os.path.join(folder, "init.dat"), os.path.join(folder, "out.data")
+    with open(src, "w") as f:
+        f.write("# np1 np2 vf lx ly lz vf1 vf2 dispx dispy\n# 1 1 0.01 10 10 10 0 0 0 0\n"
+                "1.0 2.0 3.0 1\n4.5 2.0 3.0 1.4\n")
+    out = subprocess.run([sys.executable, os.path.join(FLOWCURVE, "lfdem_packing.py"), src, dst],
+                         check=True, capture_output=True, text=True).stdout
+    lines = open(dst).read().splitlines()
+    atoms = [l.split() for l in lines[lines.index("Atoms # sphere") + 2:]]
+    assert atoms == [["1", "1", "1", "1", "0.5", "1.5", "1"], ["2", "2", "1.4", "1", "2.25", "1.5", "1"]], atoms
+    assert "0 5 xlo xhi" in lines and "0 0 0 xy xz yz" in lines
+    phi = math.pi / 6 * (1 + 1.4 ** 3) / 125
+    gap = (1.75 - 1.2) / 0.6    # centre distance 1.75, radii 0.5 + 0.7, mean radius 0.6
+    assert f"phi {phi:.6f}" in out and f"smallest gap / mean radius {gap:.4f}" in out, out
+
+
 def main():
+    with tempfile.TemporaryDirectory() as d:
+        test_lfdem_packing(d)
     test_block_average()
     with tempfile.TemporaryDirectory() as d:
         test_summarize(d)
@@ -398,7 +420,7 @@ def main():
         test_flagged_points_in_the_figures(d)
     with tempfile.TemporaryDirectory() as d:
         test_resume(d)
-    print("flow-curve scripts: block averages, summary and its stride, CSV columns, the squeeze "
+    print("flow-curve scripts: LF_DEM's packing as a data file, block averages, summary and its stride, CSV columns, the squeeze "
           "limit against LAMMPS, the hard-particle rule and its flag, the explicit refusal, the "
           "validation study's points and report, and workflow resume OK")
 
