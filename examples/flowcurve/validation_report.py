@@ -14,11 +14,15 @@ combined). The verdict reads "unchanged" where the change is within twice its er
     validation_report.py --csv results_validation.csv [--provenance FILE]
                          [--rst ../../doc/validation.rst] [--figures figures_validation]
                          [--regimes results_regimes.csv]
+                         [--lfdem lfdem_comparison.csv lfdem_reference.csv]
 
 With --regimes, a section on the seed's three regimes with hard particles (regimes_section()).
+With --lfdem (lfdem_comparison.csv and LF_DEM's own numbers, lfdem_reference.csv), the matched
+comparison with LF_DEM on its packings (lfdem_section()).
 """
 
 import argparse
+import csv
 import math
 import os
 import sys
@@ -252,11 +256,57 @@ def regimes_section(csv_path, figure_rel):
     return "\n".join(lines + [rst_table(header, table), ""])
 
 
+# (our run of lfdem_comparison.csv, LF_DEM's run of lfdem_reference.csv, what the pair compares)
+LFDEM_PAIRS = (
+    ("packing1_lfdem_model", "a", "LF_DEM's model in ours (dashpot, gap shift, drag) against LF_DEM"),
+    ("packing2_lfdem_model", "a2", "the same, second packing"),
+    ("packing1_default_drag", "d", "lubrication held at contact, with the drag, in both"),
+    ("packing1_dashpot", "e", "LF_DEM's dashpot, without the drag in both (LF_DEM sd_coeff 1e-3)"),
+    ("packing1_default", "a", "our default model against LF_DEM's default"),
+    ("packing2_default", "a2", "the same, second packing"),
+)
+
+
+def lfdem_section(comparison_csv, reference_csv):
+    """Our runs on LF_DEM's packings against LF_DEM's own (eta_r with the solvent's 1, as LF_DEM
+    reports it), the differences in per cent with their combined error, and the goal's verdict:
+    eta_r within 3 % or within twice the combined error, and Z within 5 %."""
+    with open(comparison_csv) as f:
+        ours = {r["name"]: r for r in csv.DictReader(f)}
+    with open(reference_csv) as f:
+        theirs = {r["run"]: r for r in csv.DictReader(f)}
+    title = "LF_DEM matched on its own packings"
+    lines = [title, "-" * len(title), "",
+             "Frictionless, phi 0.55, N 1000 (500 + 500 spheres of radii 1 and 1.4 in LF_DEM's units), "
+             "h_max 0.05, strain 2 averaged over 0.5-2; LF_DEM a44ac42e run in a scratch folder "
+             "(``examples/flowcurve/lfdem_reference.csv``), ours by ``lfdem_comparison.py --packings`` "
+             "on the same packings (``lfdem_packing.py``). eta_r includes the solvent's 1 in both. The "
+             "goal: eta_r within 3 % (or within twice the combined error) and Z within 5 %.", ""]
+    rows = []
+    for run, ref, what in LFDEM_PAIRS:
+        if run not in ours or ref not in theirs:
+            continue
+        o, t = ours[run], theirs[ref]
+        eta_o, err_o = float(o["eta_r"]) + 1.0, float(o["eta_r_se"])
+        eta_t, err_t = float(t["eta_r"]), float(t["eta_r_err"])
+        z_o, z_t = float(o["Z"]), float(t["Z"])
+        d_eta = 100.0 * (eta_o / eta_t - 1.0)
+        e_eta = 100.0 * math.hypot(err_o, eta_o / eta_t * err_t) / eta_t
+        d_z = 100.0 * (z_o / z_t - 1.0)
+        met = (abs(d_eta) <= 3.0 or abs(d_eta) <= 2.0 * e_eta) and abs(d_z) <= 5.0
+        rows.append([what, run, ref, fmt_pm(eta_o, err_o), fmt_pm(eta_t, err_t),
+                     f"{d_eta:+.1f} +- {e_eta:.1f}", f"{z_o:.3f}", f"{z_t:.3f}", f"{d_z:+.1f}",
+                     "met" if met else "not met"])
+    lines += [rst_table(["compares", "ours", "LF_DEM", "eta_r ours", "eta_r LF_DEM", "eta_r %",
+                         "Z ours", "Z LF_DEM", "Z %", "goal"], rows), ""]
+    return "\n".join(lines)
+
+
 def core_hours(rows):
     return sum(r["core_hours_per_strain"] * r["strain"] * r["seeds"] for r in rows)
 
 
-def report(csv_path, figdir, rst_path, provenance=None, regimes=None):
+def report(csv_path, figdir, rst_path, provenance=None, regimes=None, lfdem=None):
     rows = study.read_csv(csv_path)
     rows = [r for r in rows if r.get("knob", "") not in ("", None)]
     states = sorted({(r["phi"], r["gdot_over_gdot0"]) for r in rows})
@@ -289,6 +339,8 @@ def report(csv_path, figdir, rst_path, provenance=None, regimes=None):
     if regimes:
         figure = os.path.join(os.path.dirname(os.path.abspath(regimes)), "figures_regimes", "flow_curves.png")
         lines.append(regimes_section(regimes, os.path.relpath(figure, os.path.dirname(os.path.abspath(rst_path)))))
+    if lfdem:
+        lines.append(lfdem_section(*lfdem))
     with open(rst_path, "w") as f:
         f.write("\n".join(lines))
 
@@ -301,8 +353,10 @@ def main():
     ap.add_argument("--rst", default=os.path.join(REPO, "doc", "validation.rst"))
     ap.add_argument("--figures", default=os.path.join(HERE, "figures_validation"))
     ap.add_argument("--regimes", help="the regimes study's CSV (config/regimes.yaml): its section")
+    ap.add_argument("--lfdem", nargs=2, metavar=("COMPARISON_CSV", "REFERENCE_CSV"),
+                    help="lfdem_comparison.csv and lfdem_reference.csv: the LF_DEM section")
     args = ap.parse_args()
-    report(args.csv, args.figures, args.rst, args.provenance, args.regimes)
+    report(args.csv, args.figures, args.rst, args.provenance, args.regimes, args.lfdem)
 
 
 if __name__ == "__main__":

@@ -29,7 +29,6 @@ except ModuleNotFoundError as missing:    # Debian: python3-numpy, python3-scipy
 FLOWCURVE = os.path.abspath(sys.argv[1])
 sys.path.insert(0, FLOWCURVE)
 import lfdem_comparison  # noqa: E402
-import lfdem_packing  # noqa: E402
 import make_figures  # noqa: E402
 import run_rules  # noqa: E402 (study.py put ../workflow on the path)
 import study  # noqa: E402
@@ -400,9 +399,30 @@ def test_lfdem_packing(folder):
     assert f"phi {phi:.6f}" in out and f"smallest gap / mean radius {gap:.4f}" in out, out
 
 
+def test_lfdem_section(folder):
+    # our eta_r (without the solvent's 1) 19.0 +- 0.2 against LF_DEM's 20.0 +- 0.3: 0 % (met, Z
+    # 2.70 against 2.75: -1.8 %); 15.0 against 20.0: -20 % (not met); LF_DEM run b absent: no row
+    import validation_report
+    ours, ref = os.path.join(folder, "ours.csv"), os.path.join(folder, "ref.csv")
+    with open(ours, "w") as f:
+        f.write("name,eta_r,eta_r_se,Z\npacking1_lfdem_model,19.0,0.2,2.70\n"
+                "packing1_default,15.0,0.2,2.40\npacking2_default,15.0,0.2,2.40\n")
+    with open(ref, "w") as f:
+        f.write("run,eta_r,eta_r_err,Z\na,20.0,0.3,2.75\n")
+    text = validation_report.lfdem_section(ours, ref)
+    model = next(l for l in text.splitlines() if "packing1_lfdem_model" in l)
+    default = next(l for l in text.splitlines() if "packing1_default" in l)
+    assert "20.00 +- 0.20" in model and "+0.0 +- 1.8" in model and "-1.8" in model, model
+    assert model.rstrip().endswith(" met") and "not met" not in model, model
+    assert "-20.0" in default and default.rstrip().endswith("not met"), default
+    assert "packing2_default" not in text    # LF_DEM's a2 is not in the reference file
+
+
 def main():
     with tempfile.TemporaryDirectory() as d:
         test_lfdem_packing(d)
+    with tempfile.TemporaryDirectory() as d:
+        test_lfdem_section(d)
     test_block_average()
     with tempfile.TemporaryDirectory() as d:
         test_summarize(d)
@@ -420,7 +440,7 @@ def main():
         test_flagged_points_in_the_figures(d)
     with tempfile.TemporaryDirectory() as d:
         test_resume(d)
-    print("flow-curve scripts: LF_DEM's packing as a data file, block averages, summary and its stride, CSV columns, the squeeze "
+    print("flow-curve scripts: LF_DEM's packing as a data file, the LF_DEM section of the report, block averages, summary and its stride, CSV columns, the squeeze "
           "limit against LAMMPS, the hard-particle rule and its flag, the explicit refusal, the "
           "validation study's points and report, and workflow resume OK")
 
