@@ -28,8 +28,9 @@ output, the numbers to lfdem_comparison.csv, with the sampling stride of each ru
                         [--packings seed1.data,seed2.data]
 
 With --packings (LF_DEM's configurations made into data files by lfdem_packing.py) it adds, on
-each packing k, the runs packing{k}_default, _dashpot, _default_drag, _dashpot_drag and
-_lfdem_model (LF_DEM's dashpot, gap shift and one-body drag together), strain 2.
+each packing k, the runs packing{k}_default, _dashpot, _default_drag, _dashpot_drag,
+_lfdem_no_drag (LF_DEM's dashpot and gap shift) and _lfdem_model (with its one-body drag too),
+strain 2.
 """
 import argparse
 import csv
@@ -86,9 +87,10 @@ def runs(packings=()):
     out.append(("lfdem_mode_shift_clm", LFDEM_GDOT, LFDEM_KN, 0.05, 2e-4, imp, dict(shifted, **friction)))
     out.append(("default_lfdem_kn_clm", LFDEM_GDOT, LFDEM_KN, 0.05, 2e-4, imp, dict(long, **friction)))
     # on LF_DEM's own packings (data files of lfdem_packing.py): our default, LF_DEM's contact
-    # dashpot, each with its one-body drag, and LF_DEM's whole model (dashpot, gap shift, drag)
+    # dashpot, each with its one-body drag, and LF_DEM's model without and with its drag
     modes = (("default", {}), ("dashpot", dict(dashpot=LFDEM_TR)), ("default_drag", dict(drag="yes")),
              ("dashpot_drag", dict(dashpot=LFDEM_TR, drag="yes")),
+             ("lfdem_no_drag", dict(dashpot=LFDEM_TR, gap="shift")),
              ("lfdem_model", dict(dashpot=LFDEM_TR, gap="shift", drag="yes")))
     for k, path in enumerate(packings, 1):
         for mode, extra in modes:
