@@ -29,8 +29,9 @@ output, the numbers to lfdem_comparison.csv, with the sampling stride of each ru
 
 With --packings (LF_DEM's configurations made into data files by lfdem_packing.py) it adds, on
 each packing k, the runs packing{k}_default, _dashpot, _default_drag, _dashpot_drag,
-_lfdem_no_drag (LF_DEM's dashpot and gap shift) and _lfdem_model (with its one-body drag too),
-strain 2.
+_lfdem_no_drag (LF_DEM's dashpot and gap shift), _held_shift_drag (the squeeze held at the floor
+inside contacts, gap shift and the drag: LF_DEM's relaxation_time -1) and _lfdem_model (the
+dashpot, gap shift and drag), strain 2.
 """
 import argparse
 import csv
@@ -91,6 +92,7 @@ def runs(packings=()):
     modes = (("default", {}), ("dashpot", dict(dashpot=LFDEM_TR)), ("default_drag", dict(drag="yes")),
              ("dashpot_drag", dict(dashpot=LFDEM_TR, drag="yes")),
              ("lfdem_no_drag", dict(dashpot=LFDEM_TR, gap="shift")),
+             ("held_shift_drag", dict(gap="shift", drag="yes")),
              ("lfdem_model", dict(dashpot=LFDEM_TR, gap="shift", drag="yes")))
     for k, path in enumerate(packings, 1):
         for mode, extra in modes:

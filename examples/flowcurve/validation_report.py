@@ -260,7 +260,8 @@ def regimes_section(csv_path, figure_rel):
 LFDEM_PAIRS = (
     ("packing1_lfdem_model", "a", "LF_DEM's model in ours (dashpot, gap shift, drag) against LF_DEM"),
     ("packing2_lfdem_model", "a2", "the same, second packing"),
-    ("packing1_default_drag", "d", "lubrication held at contact, with the drag, in both"),
+    ("packing1_held_shift_drag", "d", "lubrication held at contact, gap shift and drag in both"),
+    ("packing1_default_drag", "d", "the same without our gap shift"),
     ("packing1_lfdem_no_drag", "e", "LF_DEM's model without its drag in both (LF_DEM sd_coeff 1e-3)"),
     ("packing1_default", "a", "our default model against LF_DEM's default"),
     ("packing2_default", "a2", "the same, second packing"),
