@@ -5,7 +5,8 @@
 For each packing size N and volume fraction phi, the same sheared bidisperse packing is
 run with
   (a) pair_style lubricate/clm (newton on, half list), and
-  (b) pair_style hybrid/overlay gran/hooke/history (listed first, LAMMPS-NOTES) +
+  (b) pair_style hybrid/overlay gran/hooke/history (listed first: lubricate/poly listed first
+      leaves the ghost velocities in the peculiar frame and corrupts the contact forces) +
       lubricate/poly flaglog 1 flagfld 0 with per-type-pair cutinner/cutoff equal to
       r_i + r_j + hmin d_ij and r_i + r_j + hmax d_ij (newton off: lubricate/poly needs it),
 with the same dt, skin and neighbour settings, on 1 and 2 MPI ranks (and the /omp variant

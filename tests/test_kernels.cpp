@@ -122,7 +122,8 @@ TEST(StockPoly, EqualSpheresCoincideWithJeffreyOnishi)
 
 TEST(StockPoly, UnequalSpheresBreakThirdLaw)
 {
-  // lubricate/poly normalises each side by its own radius (LAMMPS-NOTES: defect 1)
+  // lubricate/poly normalises each side of a pair by that sphere's own radius, so the two
+  // forces of an unequal pair differ
   const double ai = 0.5, aj = 1.0, h = 0.01;
   const Resistance po = resistance(ai, aj, h, ResistanceSet::StockPoly, PumpForm::KimKarrila);
   EXPECT_GT(std::fabs(po.squeeze_i - po.squeeze_j), 0.05 * po.squeeze_i);

@@ -355,7 +355,8 @@ TEST(TwoSphere, ThirdLawForUnequalSpheres)
     const Result r = forces_at_setup(p);
     for (int k = 0; k < 3; k++) EXPECT_EQ(r.f[k], -r.f[3 + k]) << set << " component " << k;
   }
-  // the stock coefficient set is not equal and opposite (LAMMPS-NOTES defect 1)
+  // the stock coefficient set is not equal and opposite (each side normalised by its own
+  // radius)
   p.style_args = "resistance poly";
   const Result s = forces_at_setup(p);
   EXPECT_GT(std::fabs(s.f[0] + s.f[3]), 1e-3 * std::fabs(s.f[0]));
