@@ -46,6 +46,12 @@ std::vector<double> LammpsSession::gather(const std::string &name, int count)
   return data;
 }
 
+bool has_omp_style()
+{
+  LammpsSession probe;
+  return lammps_has_style(probe.handle(), "pair", "lubricate/clm/omp");
+}
+
 std::vector<double> LammpsSession::gather_output(const std::string &name, int count)
 {
   std::vector<double> data(static_cast<size_t>(natoms()) * count);

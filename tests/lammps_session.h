@@ -35,6 +35,11 @@ class LammpsSession {
   void *lmp_;
 };
 
+// whether the plugin registers lubricate/clm/omp (LAMMPS built with OPENMP), asked of a session
+// of its own that is closed before the caller opens the next: with the probe still open, the
+// next session's plugin load left pair_style lubricate/clm unknown there (LAMMPS 4 Feb 2025)
+bool has_omp_style();
+
 // Per-atom state of a sheared run (fix deform xy erate ... remap v), with the
 // positions unwrapped and the Lees-Edwards velocity jumps undone, so that runs
 // whose atoms crossed a boundary at different steps compare.

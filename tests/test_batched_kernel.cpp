@@ -96,12 +96,6 @@ void compare(MPI_Comm comm, Settings s, const std::string &what)
   expect_round_off(batched, scalar, what);
 }
 
-bool has_omp_style()
-{
-  LammpsSession probe;
-  return lammps_has_style(probe.handle(), "pair", "lubricate/clm/omp");
-}
-
 }    // namespace
 
 TEST(BatchedKernel, MatchesScalarExplicit)

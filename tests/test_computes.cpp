@@ -126,11 +126,8 @@ TEST(StressCLM, RowsSumToTotalEqualToPairPressure)
 // pressure and the per-atom parts equal the serial style's (2 ranks, newton on and off)
 TEST(StressCLM, OpenMPRowsPerAtomAndVirialEqualSerial)
 {
-  {
-    LammpsSession probe;
-    if (!lammps_has_style(probe.handle(), "pair", "lubricate/clm/omp"))
-      GTEST_SKIP() << "LAMMPS built without the OPENMP package: no lubricate/clm/omp";
-  }
+  if (!has_omp_style())
+    GTEST_SKIP() << "LAMMPS built without the OPENMP package: no lubricate/clm/omp";
   for (const char *newton : {"on", "off"}) {
     const StressResult serial = sheared_stress(MPI_COMM_WORLD, newton);
     const StressResult omp = sheared_stress(MPI_COMM_WORLD, newton, 2);

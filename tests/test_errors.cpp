@@ -332,14 +332,8 @@ TEST(PairWarnings, DeepOverlapOncePerRun)
   shallow.replace(shallow.find("0.94 0 0"), 8, "0.96 0 0");
   EXPECT_EQ(log_of(shallow + "run 5", "shallow").find("overlaps above"), std::string::npos);
   // the threaded style reports it the same way, once
-  bool threaded = false;
-  {
-    // closed before the next session: with it still open, the next session's plugin load
-    // left pair_style lubricate/clm unknown there (seen with LAMMPS 4 Feb 2025)
-    LammpsSession probe;
-    threaded = lammps_has_style(probe.handle(), "pair", "lubricate/clm/omp");
-  }
-  if (!threaded) GTEST_SKIP() << "LAMMPS built without the OPENMP package: no lubricate/clm/omp";
+  if (!has_omp_style())
+    GTEST_SKIP() << "LAMMPS built without the OPENMP package: no lubricate/clm/omp";
   const std::string omp = log_of("package omp 2\nsuffix omp\n" + deep + "run 5", "deep_omp");
   const auto first_omp = omp.find("overlaps above 0.1 d_ij");
   ASSERT_NE(first_omp, std::string::npos);

@@ -585,11 +585,8 @@ TEST(ImplicitStep, OneAndTwoRanksAgree)
 
 TEST(ImplicitStep, OpenMPStyleAgreesWithSerial)
 {
-  {
-    LammpsSession probe;
-    if (!lammps_has_style(probe.handle(), "pair", "lubricate/clm/omp"))
-      GTEST_SKIP() << "LAMMPS built without the OPENMP package: no lubricate/clm/omp";
-  }
+  if (!has_omp_style())
+    GTEST_SKIP() << "LAMMPS built without the OPENMP package: no lubricate/clm/omp";
   const ShearedState serial = sheared(MPI_COMM_WORLD, "on", "lubricate/clm");
   const ShearedState omp = sheared(MPI_COMM_WORLD, "on", "lubricate/clm/omp");
   EXPECT_LT(max_relative_difference(omp.x, serial.x), 1e-10);

@@ -143,11 +143,8 @@ TEST(Invariants, OneAndTwoRanksAgree)
 
 TEST(Invariants, OpenMPThreadsAgreeWithSerial)
 {
-  {
-    LammpsSession probe;
-    if (!lammps_has_style(probe.handle(), "pair", "lubricate/clm/omp"))
-      GTEST_SKIP() << "LAMMPS built without the OPENMP package: no lubricate/clm/omp";
-  }
+  if (!has_omp_style())
+    GTEST_SKIP() << "LAMMPS built without the OPENMP package: no lubricate/clm/omp";
   const int n = 500;
   const ShearedState serial = sheared(MPI_COMM_WORLD, "on", n);
   const ShearedState threaded = sheared(MPI_COMM_WORLD, "on", n, 2);
@@ -236,11 +233,8 @@ TEST(Invariants, RestartNonDefaultSettingsTwoRanksToOne)
 // history fix once took the /omp suffix, and LAMMPS then dropped the file's springs).
 TEST(Invariants, RestartIntoOpenMPKeepsSprings)
 {
-  {
-    LammpsSession probe;
-    if (!lammps_has_style(probe.handle(), "pair", "lubricate/clm/omp"))
-      GTEST_SKIP() << "LAMMPS built without the OPENMP package: no lubricate/clm/omp";
-  }
+  if (!has_omp_style())
+    GTEST_SKIP() << "LAMMPS built without the OPENMP package: no lubricate/clm/omp";
   const int n = 300;
   const std::string file = "invariants_restart_omp.bin";
   ShearedState straight;

@@ -42,6 +42,8 @@ static const char STYLE_USAGE[] =
     "[friction clm|lfdem] [dashpot t_r] [gap floor|shift] [drag yes|no] [kernel batched|scalar]";
 static const char COEFF_NAME[] = "Pair coeff lubricate/clm";
 static const char COEFF_USAGE[] = "pair_coeff I J kn kt mu F_CL";
+// the four coefficients of a type pair, in the order of pair_coeff and of the arrays kn kt mu fcl
+static const char *const COEFF_NAMES[4] = {"kn", "kt", "mu", "F_CL"};
 
 static const char cite_ness_sun[] =
     "pair lubricate/clm: Critical Load Model of dense suspensions\n\n"
@@ -199,14 +201,31 @@ void PairLubricateCLM::compute(int eflag, int vflag)
   clear_recorded_pairs(1);
   reserve_packed();
   pack_atoms(0, atom->nlocal + atom->nghost);
-  check_radii();
-  check_coefficients();
+  check_step_inputs();
   SerialSink sink;
   sink.set_arrays(atom->f, atom->torque);
   sink.pairs = pairs_wanted ? &recorded_pairs[0] : nullptr;
   sink.pair = this;
   eval(0, list->inum, sink);
   if (sink.deep_overlap) overlap_seen = true;
+  finish_forces();
+}
+
+/* ----------------------------------------------------------------------
+   the work around the pair loop that both computes (serial, /omp) do:
+   before it, the radii and the coefficients fix adapt may have changed;
+   after it (the forces reduced), the overlap warning, the one-body drag
+   and the check that every force is finite
+------------------------------------------------------------------------- */
+
+void PairLubricateCLM::check_step_inputs()
+{
+  check_radii();
+  check_coefficients();
+}
+
+void PairLubricateCLM::finish_forces()
+{
   warn_overlaps();
   if (stokes_drag_on) apply_stokes_drag();
   check_finite_forces();
@@ -303,14 +322,13 @@ void PairLubricateCLM::check_coefficients() const
     for (int j = i; j <= ntypes; j++) {
       if (!setflag[i][j]) continue;
       const double value[4] = {kn[i][j], kt[i][j], mu[i][j], fcl[i][j]};
-      const char *names[4] = {"kn", "kt", "mu", "F_CL"};
       for (int m = 0; m < 4; m++) {
         const bool in_range = (m == 0 ? value[m] > 0.0 : value[m] >= 0.0) && std::isfinite(value[m]);
         if (!in_range)
           error->all(FLERR,
                      "Pair style lubricate/clm: {} = {} of type pair {} {} at step {} must be "
                      "finite and {} (fix adapt?)",
-                     names[m], value[m], i, j, update->ntimestep, m == 0 ? "> 0" : ">= 0");
+                     COEFF_NAMES[m], value[m], i, j, update->ntimestep, m == 0 ? "> 0" : ">= 0");
       }
     }
 }
@@ -552,7 +570,6 @@ void PairLubricateCLM::settings(int narg, char **arg)
 
 void PairLubricateCLM::coeff(int narg, char **arg)
 {
-  const char *names[4] = {"kn", "kt", "mu", "F_CL"};
   double value[4];
   // the file form has a file name and a set name (words) where the numeric
   // form has kn and kt: a mistyped number still gets the numeric form's error
@@ -564,7 +581,7 @@ void PairLubricateCLM::coeff(int narg, char **arg)
                  "lubricate/clm takes 6 arguments, got {}",
                  narg);
     for (int m = 0; m < 4; m++)
-      value[m] = number_arg(lmp, COEFF_NAME, names[m], arg[2 + m], COEFF_USAGE);
+      value[m] = number_arg(lmp, COEFF_NAME, COEFF_NAMES[m], arg[2 + m], COEFF_USAGE);
   } else {
     if (narg < 4 || narg % 2)
       error->all(FLERR,
@@ -603,7 +620,7 @@ void PairLubricateCLM::coeff(int narg, char **arg)
 
   for (int m = 0; m < 4; m++)
     if (value[m] < 0.0)
-      error->all(FLERR, "Pair coeff lubricate/clm: {} = {} must be >= 0", names[m], value[m]);
+      error->all(FLERR, "Pair coeff lubricate/clm: {} = {} must be >= 0", COEFF_NAMES[m], value[m]);
   if (value[0] == 0.0) error->all(FLERR, "Pair coeff lubricate/clm: kn must be > 0");
 
   int count = 0;

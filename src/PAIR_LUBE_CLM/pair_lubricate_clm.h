@@ -166,6 +166,9 @@ class PairLubricateCLM : public Pair {
   void check_coefficients() const;
   void apply_stokes_drag();
   void check_finite_forces() const;
+  // what both computes do before and after their pair loops (one list for both)
+  void check_step_inputs();
+  void finish_forces();
 
   void allocate();
   void clear_virial_parts();

@@ -85,8 +85,7 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
   clear_virial_parts();
   clear_recorded_pairs(comm->nthreads);
   reserve_packed();
-  check_radii();
-  check_coefficients();
+  check_step_inputs();
 
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = comm->nthreads;
@@ -132,9 +131,7 @@ void PairLubricateCLMOMP::compute(int eflag, int vflag)
         virial_part[p][k] += parts[t * NPART_VALUES + NVIRIAL * p + k];
     if (deep[t]) overlap_seen = true;
   }
-  warn_overlaps();
-  if (stokes_drag_on) apply_stokes_drag();
-  check_finite_forces();
+  finish_forces();
 }
 
 double PairLubricateCLMOMP::memory_usage()
